@@ -10,6 +10,16 @@ from .models.trimmed_rotor import TrimmedRotorGroup
 from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from .optimization.grg import GRGDriver
+from .optimization.multiobjective import (
+    Constraint,
+    Objective,
+    global_criterion,
+    ks_envelope,
+    min_sum_beta,
+    run_global_criterion,
+    run_ks_cycles,
+)
+from .optimization.sao import SAODriver
 from .specs import (
     AnalyticAirfoil,
     BladeProperties,
@@ -29,9 +39,10 @@ from .specs import (
 
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
-    "CentralCompositeGenerator", "DefinitionError", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
-    "IsotropicMaterial", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
-    "RotorPerformanceGroup", "RotorSpec", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
+    "CentralCompositeGenerator", "Constraint", "DefinitionError", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
+    "IsotropicMaterial", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
+    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
     "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "fit_recorded_cases",
-    "fit_response_surface", "isa", "load", "load_with_info",
+    "fit_response_surface", "global_criterion", "isa", "ks_envelope", "load", "load_with_info", "min_sum_beta",
+    "run_global_criterion", "run_ks_cycles",
 ]
