@@ -5,10 +5,12 @@ from .components.dynamics.floquet_stability_comp import FloquetStabilityComp
 from .components.surrogates.recorded_cases import fit_recorded_cases
 from .components.surrogates.response_surface import QuadraticResponseSurface, fit_response_surface
 from .components.surrogates.response_surface_comp import ResponseSurfaceComp
+from .components.surrogates.smt_adapter import SMTSurrogate
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
 from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
+from .optimization.ego import EGODriver, expected_improvement
 from .optimization.grg import GRGDriver
 from .optimization.multiobjective import (
     Constraint,
@@ -39,10 +41,10 @@ from .specs import (
 
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
-    "CentralCompositeGenerator", "Constraint", "DefinitionError", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
+    "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
     "IsotropicMaterial", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
-    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
-    "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "fit_recorded_cases",
+    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
+    "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "expected_improvement", "fit_recorded_cases",
     "fit_response_surface", "global_criterion", "isa", "ks_envelope", "load", "load_with_info", "min_sum_beta",
     "run_global_criterion", "run_ks_cycles",
 ]
