@@ -12,6 +12,7 @@ from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from .optimization.ego import EGODriver, expected_improvement
 from .optimization.grg import GRGDriver
+from .optimization.laminate_ga import LaminateGADriver, laminate_design_problem, run_laminate_design
 from .optimization.multiobjective import (
     Constraint,
     Objective,
@@ -42,9 +43,9 @@ from .specs import (
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
     "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
-    "IsotropicMaterial", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
+    "IsotropicMaterial", "LaminateGADriver", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
     "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
     "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "expected_improvement", "fit_recorded_cases",
-    "fit_response_surface", "global_criterion", "isa", "ks_envelope", "load", "load_with_info", "min_sum_beta",
-    "run_global_criterion", "run_ks_cycles",
+    "fit_response_surface", "global_criterion", "isa", "ks_envelope", "laminate_design_problem", "load", "load_with_info", "min_sum_beta",
+    "run_global_criterion", "run_ks_cycles", "run_laminate_design",
 ]
