@@ -502,7 +502,7 @@ class GRGDriver(Driver):
             if np.max(np.abs(scaled_gradient[free]), initial=0.0) <= self.options["gradient_tol"]:
                 self.message = "reduced gradient below tolerance"
                 return False
-            if self.iter_count >= self.options["maxiter"]:
+            if self.iter_count > self.options["maxiter"]:        # the start is iteration 0
                 self.message = f"{self.options['maxiter']} iterations"
                 return True
             # Fletcher-Reeves on the span-scaled gradient, restarted when not a descent direction

@@ -172,6 +172,14 @@ def test_history_table_and_recording(tmp_path):
     assert final.get_objectives()["f"][0] == pytest.approx(problem.driver.history[-1]["objective"])
 
 
+def test_maxiter_counts_line_searches():
+    """``maxiter`` line searches after the start (iteration 0), then a reported failure."""
+    problem = build("hs48", step=0.05, maxiter=2)
+    result = problem.run_driver()
+    assert not result.success and problem.driver.message == "2 iterations"
+    assert [row["iteration"] for row in problem.driver.history] == [0, 1, 2]
+
+
 def test_bounds_hold_an_independent_variable():
     """HS28 with x3 <= 0.2: the optimum moves onto the bound (x3 = 0.2 held; the remaining
     problem min (x1+x2)^2 + (x2+0.2)^2 with x1 + 2 x2 = 0.4 gives x2 = 0.1, x1 = 0.2, f = 0.18)."""
