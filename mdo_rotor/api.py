@@ -6,6 +6,8 @@ from .components.surrogates.recorded_cases import fit_recorded_cases
 from .components.surrogates.response_surface import QuadraticResponseSurface, fit_response_surface
 from .components.surrogates.response_surface_comp import ResponseSurfaceComp
 from .components.surrogates.smt_adapter import SMTSurrogate
+from .components.surrogates.strain_ann import StrainANN, train_strain_ann, validate_strain_ann
+from .components.surrogates.strain_ann_comp import StrainANNComp
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
 from .models.trimmed_vehicle import TrimmedVehicleGroup
@@ -44,8 +46,8 @@ __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
     "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
     "IsotropicMaterial", "LaminateGADriver", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
-    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
+    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SMTSurrogate", "StrainANN", "StrainANNComp", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
     "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "expected_improvement", "fit_recorded_cases",
     "fit_response_surface", "global_criterion", "isa", "ks_envelope", "laminate_design_problem", "load", "load_with_info", "min_sum_beta",
-    "run_global_criterion", "run_ks_cycles", "run_laminate_design",
+    "run_global_criterion", "run_ks_cycles", "run_laminate_design", "train_strain_ann", "validate_strain_ann",
 ]
