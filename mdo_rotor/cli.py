@@ -10,11 +10,11 @@ import argparse
 import sys
 
 from . import __version__
-from .commands import catalog, modes, performance, section, stability, trim
+from .commands import catalog, modes, performance, section, stability, study, trim
 from .specs import DefinitionError
 
 EXIT_BAD_INPUT = 2
-VERBS = (catalog, section, modes, performance, trim, stability)
+VERBS = (catalog, section, modes, performance, trim, stability, study)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -291,3 +291,38 @@ def test_stability_bad_input_and_non_convergence():
     assert result.returncode == 1 and "Traceback" not in result.stderr
     report = json.loads(result.stdout)
     assert report["converged"] is False and report["modes"] == []
+
+
+def test_study_list_names_the_studies(capsys):
+    assert main(["study", "list", "--json"]) == 0
+    studies = json.loads(capsys.readouterr().out)
+    assert "schank2008_optimal_trim" in studies
+    assert main(["list", "--json"]) == 0
+    assert "schank2008_optimal_trim" in json.loads(capsys.readouterr().out)["studies"]
+
+
+def test_study_run_calls_the_script_with_quick_and_out(tmp_path, monkeypatch, capsys):
+    """A study folder's run.py gets --quick and --out; its aliases are read without importing it."""
+    from mdo_rotor.commands import study
+
+    folder = tmp_path / "studies" / "demo_study"
+    folder.mkdir(parents=True)
+    (folder / "README.md").write_text("# A demonstration study\n")
+    (folder / "run.py").write_text(
+        'ALIASES = ("demo",)\n'
+        "import pathlib, sys\n"
+        "def main(argv):\n"
+        "    out = pathlib.Path(argv[argv.index('--out') + 1])\n"
+        "    out.mkdir(parents=True)\n"
+        "    (out / 'argv.txt').write_text(' '.join(argv))\n")
+    monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
+    assert main(["study", "list"]) == 0
+    assert "A demonstration study (also: demo)" in capsys.readouterr().out
+    assert main(["study", "run", "demo", "--quick", "--out", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "argv.txt").read_text() == f"--quick --out {tmp_path / 'out'}"
+
+
+def test_unknown_study_is_bad_input(capsys):
+    assert main(["study", "run", "no_such_study"]) == 2
+    error = capsys.readouterr().err
+    assert "no_such_study" in error and "schank2008_optimal_trim" in error

@@ -7,6 +7,7 @@ import sys
 
 from .. import data as builtin_data
 from ..specs import KINDS, DefinitionError, load_with_info
+from .study import available_studies
 
 EXIT_BAD_INPUT = 2
 PLURALS = dict(builtin_data.FOLDERS)
@@ -27,7 +28,8 @@ def register(verbs) -> None:
 
 def run_list(args) -> int:
     catalog = {PLURALS[kind]: list(builtin_data.names(kind)) for kind in KINDS}
-    catalog["studies"] = []
+    studies = available_studies()
+    catalog["studies"] = list(studies)
     if args.json:
         print(json.dumps(catalog, indent=2))
         return 0
@@ -35,7 +37,9 @@ def run_list(args) -> int:
         print(f"{PLURALS[kind]}:")
         for name in builtin_data.names(kind):
             print(f"  {name:<34} {builtin_data.description(kind, name)}")
-    print("studies:\n  (none yet)")
+    print("studies:")
+    for name, study in studies.items():
+        print(f"  {name:<34} {study.description}")
     return 0
 
 

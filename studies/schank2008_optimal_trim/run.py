@@ -21,6 +21,7 @@ import functools
 import json
 import re
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
 from mdo_rotor.optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
 from mdo_rotor.specs import load
 
+ALIASES = ("schank2008_trim",)
 FT, HP = 0.3048, 745.7
 VEHICLE = "schank2008_helicopter"
 HOVER_BOUNDS = (28.0, 40.2)                       # Eq. 3.24 (rad/s), starting at the table's 40.2
@@ -236,6 +238,8 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true", help="hover cases on a coarser rotor model")
     parser.add_argument("--out", type=Path, default=None, help="folder for results.json and the recorded cases (cases/*.sql)")
     args = parser.parse_args(argv)
+    # OpenMDAO notes on every set-up that the vehicle's Newton group is atomic for relevance
+    warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     vehicle = load(VEHICLE)
     results = cases(vehicle, args.quick, None if args.out is None else args.out / "cases")
     curve = hover_power_curve(vehicle, args.quick)
