@@ -2,7 +2,8 @@
 
 A study is a folder ``studies/<name>/`` of the source checkout holding ``run.py`` (with a
 ``main(argv)`` that takes ``--quick`` and ``--out``) and ``README.md`` (whose title describes
-it). ``run.py`` may declare other names for it as ``ALIASES = ("...",)``.
+it). ``run.py`` may declare other names for it as ``ALIASES = ("...",)`` and its output folder
+as ``DEFAULT_OUT``.
 """
 
 from __future__ import annotations
@@ -70,7 +71,8 @@ def register(verbs) -> None:
     run = actions.add_parser("run", help="run a study and write its results")
     run.add_argument("name", metavar="NAME", help="study name (mdo-rotor study list)")
     run.add_argument("--quick", action="store_true", help="the reduced version of the study")
-    run.add_argument("--out", type=Path, default=None, help="output folder (default: NAME_out)")
+    run.add_argument("--out", type=Path, default=None,
+                     help="output folder (default: the study's DEFAULT_OUT, else NAME_out)")
     run.set_defaults(run=run_study)
 
 
@@ -91,7 +93,7 @@ def run_study(args) -> int:
     spec = importlib.util.spec_from_file_location(f"mdo_rotor_study_{study.name}", study.folder / "run.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    out = args.out if args.out is not None else Path(f"{study.name}_out")
+    out = args.out if args.out is not None else Path(getattr(module, "DEFAULT_OUT", f"{study.name}_out"))
     module.main((["--quick"] if args.quick else []) + ["--out", str(out)])
     print(f"results written to {out}/")
     return 0

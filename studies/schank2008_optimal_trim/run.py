@@ -183,8 +183,8 @@ def cases(vehicle, quick, record_dir=None):
 
 
 def markdown(results) -> str:
-    lines = ["| case | success: termination | power (hp) | V (ft/s) | Omega (rad/s) | CT/sigma | iterations | model evaluations "
-             "| time (s) |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | success: termination | power (hp) | V (ft/s) | Omega (rad/s) | CT/sigma | iterations "
+             "| model evaluations | time (s) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         status = ("yes" if r["success"] else "no") + (f": {r['message']}" if r["message"] else "")
         if r["message"].startswith("AnalysisError") or not np.isfinite(r["power"]):   # no valid point
@@ -236,7 +236,8 @@ def display(name, value):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="hover cases on a coarser rotor model")
-    parser.add_argument("--out", type=Path, default=None, help="folder for results.json and the recorded cases (cases/*.sql)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for results.json and the recorded cases (cases/*.sql)")
     args = parser.parse_args(argv)
     # OpenMDAO notes on every set-up that the vehicle's Newton group is atomic for relevance
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")

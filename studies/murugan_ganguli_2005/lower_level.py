@@ -1,0 +1,304 @@
+"""Lower level of Murugan & Ganguli (2005): composite box beams for the upper-level blade properties.
+
+Seed 002 (S. Murugan and R. Ganguli, Journal of Aircraft 42(4), 2005, "Composite Box-Beam Design:
+Lower-Level Problem", Tables 6-10). For a target uniform blade (EI_y = ``EI_flap``, EI_z = ``EI_lag``,
+GJ over ``m0 Omega^2 R^4`` and ``m/m0``) a genetic algorithm (GA) picks the ply angles
+``theta_2..theta_7`` from {0, +-45, 90} of the 26-ply walls ``[0, (+-theta_2), ..., (+-theta_7)]_s``
+(Eq. 25) and the outer breadth and height, minimising the stiffness mismatch
+
+    J = ((EI_y^f - EI_y)/EI_y^f)^2 + ((EI_z^f - EI_z)/EI_z^f)^2 + ((GJ^f - GJ)/GJ^f)^2      (Eq. 23)
+
+for graphite/epoxy, boron/epoxy and S-glass/epoxy (Table 6), with the paper's breadth x height
+bounds (4-5 x 2-3 in, 3-5 x 2-3 in, 5-7 x 3-4 in) and GA settings (population 20, crossover 0.5,
+mutation 0.01). Mass is not in J: non-structural mass tops the box up to the target ``m m0``.
+
+The search is :func:`mdo_rotor.optimization.laminate_ga.run_laminate_design` (OpenMDAO's
+SimpleGADriver on the membrane box-beam model): ``num_runs`` seeded GA runs ("the GA is run several
+times, and the optimum solution is taken as the value that gives the lowest (almost zero) J"), each
+followed by an L-BFGS-B refinement of breadth and height at the run's layup (not in the paper; the
+binary GA alone stalls some bit steps from the best dimensions). The generations, runs and bits are
+not given in the paper: the full search uses 16 runs of 10 generations (the GA converges within a
+few generations at these settings, so restarts pay more than generations; about 1 run in 6 finds
+the published class for the Table 7 S-glass/epoxy target), the quick one 3 runs of 6 generations.
+
+Dimensional values: stiffness = nondimensional x ``m0 Omega^2 R^4`` with ``Omega R = 198.12 m/s``,
+``R = 4.94 m``, ``m0 = 6.46 kg/m`` (Table 1), i.e. 6.1879e6 N*m**2; mass = ``m m0``.
+
+Every public function returns plain dicts, lists, floats and strings (JSON-serialisable).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from mdo_rotor.optimization.laminate_ga import (SEED002_DIMENSION_BOUNDS, SEED002_PLIES_PER_WALL,
+                                                SEED002_PLY_THICKNESS, laminate_design_problem, run_laminate_design,
+                                                wall_layup)
+
+INCH = 0.0254                                   # m
+TIP_SPEED = 198.12                              # m/s, Omega R, Table 1
+RADIUS = 4.94                                   # m, Table 1
+M0 = 6.46                                       # kg/m, reference mass per length, Table 1
+STIFFNESS_REFERENCE = M0 * TIP_SPEED**2 * RADIUS**2     # m0 Omega^2 R^4 = m0 (Omega R)^2 R^2, N*m**2
+
+MATERIALS = ("graphite_epoxy", "boron_epoxy", "s_glass_epoxy")          # Table 6
+MATERIAL_LABELS = {"graphite_epoxy": "Graphite/epoxy", "boron_epoxy": "Boron/epoxy",
+                   "s_glass_epoxy": "S-glass/epoxy"}
+TARGET_NAMES = ("EI_flap", "EI_lag", "GJ", "mass")   # EI_y, EI_z, GJ / (m0 Omega^2 R^4), m/m0
+STIFFNESS_NAMES = TARGET_NAMES[:3]
+PLY_KINDS = (0.0, 45.0, 90.0)                   # group kinds of Eq. (25): 0/0, +45/-45, 90/90
+
+GA_SETTINGS = {"pop_size": 20, "Pc": 0.5, "Pm": 0.01}                    # the paper's
+FULL_SEARCH = {"num_runs": 16, "max_gen": 10, "bits": 8, "refine": True}  # assumed (not in the paper)
+QUICK_SEARCH = {"num_runs": 3, "max_gen": 6, "bits": 8, "refine": True}
+
+# Seed 002, Tables 7-10 (breadth and height in inches, theta_1..theta_7 in deg as printed, a 45 being a
+# +-45 pair; masses in kg/m). Targets: Table 1 (baseline), Table 2 (vibration optimum), the text's
+# unconstrained stability optimum, and Table 5's c = 5 % row ("designed for 6.5 % increase in damping").
+PUBLISHED_TABLES = {
+    7: {"title": "BO105 baseline box-beam design", "upper_level": "baseline (Table 1)",
+        "target": {"EI_flap": 0.0108, "EI_lag": 0.0268, "GJ": 0.00615, "mass": 1.0},
+        "materials": {
+            "graphite_epoxy": {"width_in": 4.71, "height_in": 2.60, "theta": [0, 0, 90, 45, 0, 45, 45],
+                               "box_mass": 1.7103, "nonstructural_mass": 4.7497},
+            "boron_epoxy": {"width_in": 4.21, "height_in": 2.35, "theta": [0, 0, 45, 45, 45, 90, 0],
+                            "box_mass": 2.1139, "nonstructural_mass": 4.3461},
+            "s_glass_epoxy": {"width_in": 6.91, "height_in": 3.85, "theta": [0, 90, 45, 0, 45, 90, 90],
+                              "box_mass": 3.6969, "nonstructural_mass": 2.7631}}},
+    8: {"title": "BO105 optimal box-beam design for vibration reduction", "upper_level": "vibration optimum (Table 2)",
+        "target": {"EI_flap": 0.0062, "EI_lag": 0.0134, "GJ": 0.0033, "mass": 1.0999},
+        "materials": {
+            "graphite_epoxy": {"width_in": 4.27, "height_in": 2.69, "theta": [0, 90, 90, 0, 45, 90, 90],
+                               "box_mass": 1.6232, "nonstructural_mass": 5.4822},
+            "boron_epoxy": {"width_in": 3.31, "height_in": 2.00, "theta": [0, 0, 90, 0, 45, 45, 45],
+                            "box_mass": 1.6955, "nonstructural_mass": 5.4098},
+            "s_glass_epoxy": {"width_in": 5.44, "height_in": 3.32, "theta": [0, 45, 90, 90, 0, 45, 90],
+                              "box_mass": 2.9959, "nonstructural_mass": 4.1095}}},
+    9: {"title": "Optimal box-beam design for unconstrained stability",
+        "upper_level": "unconstrained stability optimum (text)",
+        "target": {"EI_flap": 0.0081, "EI_lag": 0.0335, "GJ": 0.0046, "mass": 0.75},
+        "materials": {
+            "graphite_epoxy": {"width_in": 4.95, "height_in": 2.09, "theta": [0, 45, 0, 45, 0, 45, 0],
+                               "box_mass": 1.6433, "nonstructural_mass": 3.2017},
+            "boron_epoxy": {"width_in": 4.84, "height_in": 2.03, "theta": [0, 90, 0, 0, 45, 45, 90],
+                            "box_mass": 2.2152, "nonstructural_mass": 2.6298},
+            "s_glass_epoxy": {"width_in": 6.98, "height_in": 3.16, "theta": [0, 0, 0, 45, 45, 90, 90],
+                              "box_mass": 3.4815, "nonstructural_mass": 1.3635}}},
+    10: {"title": "Optimal box-beam design for constrained stability",
+         "upper_level": "constrained stability optimum, c = 5 % (Table 5)",
+         "target": {"EI_flap": 0.0081, "EI_lag": 0.0335, "GJ": 0.0051, "mass": 1.1847},
+         "materials": {
+             "graphite_epoxy": {"width_in": 4.96, "height_in": 2.15, "theta": [0, 45, 0, 0, 45, 0, 45],
+                                "box_mass": 1.6607, "nonstructural_mass": 5.9925},
+             "boron_epoxy": {"width_in": 4.66, "height_in": 2.00, "theta": [0, 45, 45, 0, 45, 0, 90],
+                             "box_mass": 2.1467, "nonstructural_mass": 5.5064},
+             "s_glass_epoxy": {"width_in": 6.90, "height_in": 3.01, "theta": [0, 45, 0, 45, 0, 0, 45],
+                               "box_mass": 3.4016, "nonstructural_mass": 4.2516}}},
+}
+
+
+def published_group_counts(table: int, material: str) -> dict:
+    """Ply-group counts ``{"0": n_0, "45": n_45, "90": n_90}`` of a published design (theta_2..theta_7):
+    the quantity a membrane wall model can identify (stacking order and +-45 sign order cannot be)."""
+    if table not in PUBLISHED_TABLES:
+        raise ValueError(f"table: expected one of {tuple(PUBLISHED_TABLES)}, got {table!r}")
+    theta = PUBLISHED_TABLES[table]["materials"][_check_material(material)]["theta"][1:]
+    return {f"{kind:g}": sum(1 for angle in theta if abs(angle) == kind) for kind in PLY_KINDS}
+
+
+def _check_material(material) -> str:
+    if not isinstance(material, str) or material not in MATERIALS:
+        raise ValueError(f"materials: unknown material {material!r}; seed 002 designs box beams of {MATERIALS} "
+                         "(Table 6, with the paper's breadth and height bounds)")
+    return material
+
+
+def _check_materials(materials) -> tuple:
+    if isinstance(materials, str):
+        materials = (materials,)
+    if not isinstance(materials, Sequence) or len(materials) == 0:
+        raise ValueError(f"materials: expected a non-empty sequence of material names from {MATERIALS}, "
+                         f"got {materials!r}")
+    checked = tuple(_check_material(material) for material in materials)
+    if len(set(checked)) != len(checked):
+        raise ValueError(f"materials: a material is named more than once in {checked}")
+    return checked
+
+
+def check_targets(targets) -> dict:
+    """Nondimensional targets ``{"EI_flap", "EI_lag", "GJ", "mass"}`` (stiffness over ``m0 Omega^2 R^4``,
+    mass over ``m0``) from a mapping with those keys or a sequence of four values in that order; each
+    must be finite and positive."""
+    if isinstance(targets, Mapping):
+        if set(targets) != set(TARGET_NAMES):
+            raise ValueError(f"targets: expected the keys {TARGET_NAMES}, got {tuple(targets)}")
+        values = {name: targets[name] for name in TARGET_NAMES}
+    else:
+        if isinstance(targets, str) or not isinstance(targets, Sequence | np.ndarray) or np.ndim(targets) != 1 \
+                or len(targets) != 4:
+            raise ValueError(f"targets: expected four nondimensional values {TARGET_NAMES}, got {targets!r}")
+        values = dict(zip(TARGET_NAMES, targets))
+    checked = {}
+    for name, value in values.items():
+        is_number = isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
+        if not (is_number and np.isfinite(value) and value > 0.0):
+            raise ValueError(f"targets: {name} must be a positive, finite nondimensional value, got {value!r}")
+        checked[name] = float(value)
+    return checked
+
+
+def dimensional_targets(targets) -> dict:
+    """Targets in SI: ``EI_flap``, ``EI_lag``, ``GJ`` (N*m**2) = nondimensional x ``m0 Omega^2 R^4`` and
+    ``mass_per_length`` (kg/m) = ``m m0``."""
+    targets = check_targets(targets)
+    values = {name: targets[name] * STIFFNESS_REFERENCE for name in STIFFNESS_NAMES}
+    values["mass_per_length"] = targets["mass"] * M0
+    return values
+
+
+def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
+    settings = {**GA_SETTINGS, **(QUICK_SEARCH if quick else FULL_SEARCH)}
+    unknown = set(overrides or {}) - set(settings)
+    if unknown:
+        raise ValueError(f"search: unknown settings {sorted(unknown)}; the settings are {sorted(settings)}")
+    settings.update(overrides or {})
+    return settings
+
+
+def _box_result(targets: dict, group_angles, width: float, height: float, stiffness: dict, objective: float,
+                box_mass: float) -> dict:
+    """The JSON-serialisable description of one box beam (SI inputs)."""
+    dimensional = dimensional_targets(targets)
+    layup = wall_layup(group_angles)
+    theta = [0.0] + [abs(float(angle)) for angle in group_angles]
+    return {
+        "width_in": width / INCH, "height_in": height / INCH, "width_m": width, "height_m": height,
+        "theta_deg": theta, "group_angles_deg": [float(angle) for angle in group_angles],
+        "wall_layup_deg": [float(angle) for angle in layup],
+        "group_counts": {f"{kind:g}": sum(1 for angle in group_angles if abs(angle) == kind) for kind in PLY_KINDS},
+        "ply_counts": {f"{kind:g}": sum(1 for angle in layup if angle == kind) for kind in (0.0, 45.0, -45.0, 90.0)},
+        "stiffness": {name: stiffness[name] / STIFFNESS_REFERENCE for name in STIFFNESS_NAMES},
+        "stiffness_dimensional": dict(stiffness),
+        "relative_errors": {name: (stiffness[name] - dimensional[name]) / dimensional[name]
+                            for name in STIFFNESS_NAMES},
+        "objective": objective,
+        "box_mass": box_mass,
+        "nonstructural_mass": dimensional["mass_per_length"] - box_mass,
+        "target_mass": dimensional["mass_per_length"],
+    }
+
+
+def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 0,
+                    search: Mapping | None = None) -> dict:
+    """GA box-beam design of one material for nondimensional ``targets`` (:func:`check_targets`).
+
+    Parameters
+    ----------
+    targets : mapping or sequence
+        ``EI_flap``, ``EI_lag``, ``GJ`` over ``m0 Omega^2 R^4`` and ``mass`` over ``m0``.
+    material : str
+        One of :data:`MATERIALS`.
+    quick : bool
+        :data:`QUICK_SEARCH` instead of :data:`FULL_SEARCH`.
+    seed : int
+        Seed of run 0 (run ``k`` uses ``seed + k``).
+    search : mapping, optional
+        Overrides of the search settings (``num_runs``, ``max_gen``, ``bits``, ``refine``, ``pop_size``,
+        ``Pc``, ``Pm``).
+
+    Returns
+    -------
+    dict
+        Breadth and height (``width_in``, ``height_in``, ``width_m``, ``height_m``); ``theta_deg``
+        (theta_1..theta_7 as the paper prints them, 45 for a +-45 pair), ``group_angles_deg`` (signed
+        codes), ``wall_layup_deg`` (all 26 plies), ``group_counts`` (pairs of 0/45/90) and ``ply_counts``
+        (plies per wall at 0/45/-45/90); ``stiffness`` (nondimensional), ``stiffness_dimensional``
+        (N*m**2), ``relative_errors`` ((achieved - target)/target); ``objective`` (J, Eq. 23, after
+        refinement) and ``ga_objective`` (the GA's best before refinement); ``box_mass``,
+        ``nonstructural_mass`` and ``target_mass`` (kg/m); ``history`` with ``best`` and ``mean`` J per
+        generation of every run (lists of ``num_runs`` lists of ``max_gen + 1`` values; the GA's
+        values, before refinement), ``run_objectives`` and ``best_run``; ``num_evaluations``,
+        ``settings`` and ``seed``.
+    """
+    material = _check_material(material)
+    targets = check_targets(targets)
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise ValueError(f"seed: expected a non-negative integer, got {seed!r}")
+    settings = _search_settings(quick, search)
+    dimensional = dimensional_targets(targets)
+    design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material,
+                                 plies_per_wall=SEED002_PLIES_PER_WALL, ply_thickness=SEED002_PLY_THICKNESS,
+                                 seed=int(seed), target_mass_per_length=dimensional["mass_per_length"], **settings)
+    result = _box_result(targets, design.group_angles, design.width, design.height, design.stiffness,
+                         design.objective, design.box_mass_per_length)
+    result.update({
+        "material": material, "material_label": MATERIAL_LABELS[material],
+        "ga_objective": design.ga_objective,
+        "history": {"best": design.history.tolist(), "mean": design.history_mean.tolist()},
+        "run_objectives": list(design.run_objectives),
+        "best_run": int(np.argmin(design.run_objectives)),
+        "num_evaluations": int(design.num_evaluations),
+        "settings": dict(settings), "seed": int(seed),
+    })
+    return result
+
+
+def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: int = 0,
+                     search: Mapping | None = None) -> dict:
+    """:func:`design_box_beam` for every material of ``materials`` (all three by default).
+
+    Returns
+    -------
+    dict
+        ``targets`` (nondimensional), ``targets_dimensional`` (N*m**2 and kg/m), ``quick``, ``seed``,
+        ``stiffness_reference`` (``m0 Omega^2 R^4``, N*m**2), ``m0`` (kg/m), ``dimension_bounds_in``
+        (breadth and height bounds per material) and ``materials`` (material -> design).
+    """
+    targets = check_targets(targets)
+    materials = _check_materials(materials)
+    _search_settings(quick, search)                   # report bad settings before any run
+    return {"targets": targets, "targets_dimensional": dimensional_targets(targets), "quick": bool(quick),
+            "seed": int(seed), "stiffness_reference": STIFFNESS_REFERENCE, "m0": M0,
+            "dimension_bounds_in": {m: [list(b) for b in SEED002_DIMENSION_BOUNDS[m]] for m in materials},
+            "materials": {m: design_box_beam(targets, m, quick=quick, seed=seed, search=search) for m in materials}}
+
+
+def evaluate_box_beam(targets, material: str, width: float, height: float, theta) -> dict:
+    """A given box beam in the same model: stiffness, errors, J (Eq. 23) and masses for nondimensional
+    ``targets``, outer ``width`` and ``height`` (m) and ``theta`` = theta_1..theta_7 (deg, theta_1 = 0;
+    45 stands for a +-45 pair). Returns the layout of :func:`design_box_beam` without the search fields."""
+    material = _check_material(material)
+    targets = check_targets(targets)
+    theta = [float(angle) for angle in theta]
+    if len(theta) != 7 or theta[0] != 0.0:
+        raise ValueError(f"theta: expected theta_1..theta_7 (deg) with theta_1 = 0 (Eq. 25), got {theta!r}")
+    dimensional = dimensional_targets(targets)
+    problem = laminate_design_problem([dimensional[name] for name in STIFFNESS_NAMES], material,
+                                      initial_group_angles=theta[1:])
+    problem.setup()
+    problem.set_val("width", [width], units="m")
+    problem.set_val("height", [height], units="m")
+    problem.run_model()
+    stiffness = {name: float(problem.get_val(name, units="N*m**2")[0]) for name in STIFFNESS_NAMES}
+    result = _box_result(targets, theta[1:], float(width), float(height), stiffness,
+                         float(problem.get_val("stiffness_mismatch")[0]),
+                         float(problem.get_val("mass_per_length", units="kg/m")[0]))
+    result.update({"material": material, "material_label": MATERIAL_LABELS[material]})
+    return result
+
+
+def evaluate_published_designs(tables=tuple(PUBLISHED_TABLES)) -> dict:
+    """The published designs of Tables 7-10 in this model (:func:`evaluate_box_beam` at the printed
+    breadth, height and angles and the table's target), for side-by-side reporting:
+    ``{table: {material: result}}``."""
+    evaluated = {}
+    for table in tables:
+        if table not in PUBLISHED_TABLES:
+            raise ValueError(f"tables: expected entries of {tuple(PUBLISHED_TABLES)}, got {table!r}")
+        entry = PUBLISHED_TABLES[table]
+        evaluated[table] = {material: evaluate_box_beam(entry["target"], material, design["width_in"] * INCH,
+                                                        design["height_in"] * INCH, design["theta"])
+                            for material, design in entry["materials"].items()}
+    return evaluated

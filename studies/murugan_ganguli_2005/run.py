@@ -1,0 +1,133 @@
+"""Two-level composite rotor design of Murugan & Ganguli (J. Aircraft 42(4), 2005), end to end.
+
+Upper level (``upper_level``): the coupled propulsive trim, periodic response, hub loads and
+Floquet stability of the seed 002 rotor at mu = 0.3 as one OpenMDAO model over EI_flap, EI_lag,
+GJ and mass; the 25-run central composite designs of the vibration and stability spaces;
+quadratic response surfaces; the vibration problem (Eqs. 10-11) and the stability problems
+(unconstrained and Eq. 14 with c = 5-25 %) on them, each optimum verified by the analysis; the
+Table 4 robustness check. Formulation check (``formulation_check``): the paper's printed
+surfaces (Eqs. 15-21) re-optimized. Lower level (``lower_level``): box beams by genetic
+algorithm for three materials matching the stiffness targets (Tables 7-10).
+
+``mdo-rotor study run murugan2005 [--quick] [--out DIR]`` or
+``.venv/bin/python studies/murugan_ganguli_2005/run.py [--quick] [--out DIR]`` (default
+``murugan2005_out/``): writes ``results.json``, ``report.md`` (every published table beside ours),
+plots, the N2 diagram (``n2.html``) and the recorded designs of experiments (``*_doe.sql``).
+About three minutes; ``--quick`` (coarser rotor model, shorter GA) under a minute.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+import warnings
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import formulation_check  # noqa: E402
+import lower_level  # noqa: E402
+import plots  # noqa: E402
+import report  # noqa: E402
+import upper_level  # noqa: E402
+
+ALIASES = ("murugan2005",)
+DEFAULT_OUT = Path("murugan2005_out")
+NAMES = dict(zip(upper_level.DESIGN_VARIABLES, ("EI_flap", "EI_lag", "GJ", "mass")))
+
+
+def nondimensional_targets(design: dict) -> tuple:
+    """(EI_flap, EI_lag, GJ, mass) of an upper-level design (nondimensional, Table 1 units)."""
+    return tuple(float(design[name]) for name in upper_level.DESIGN_VARIABLES)
+
+
+def box_beam_targets(upper: dict, quick: bool) -> dict:
+    """The stiffness and mass targets of the lower level: the baseline (Table 7), our own
+    upper-level optima, and (full run) the paper's optima of Tables 8-10."""
+    targets = {"baseline (Table 7)": upper_level.BASELINE,
+               "our vibration optimum": nondimensional_targets(upper["vibration_optimum"]["design"])}
+    stability = {case.get("c"): case for case in upper["stability_optima"]}
+    targets["our unconstrained stability optimum"] = nondimensional_targets(stability[None]["design"])
+    targets["our stability optimum, c = 5 %"] = nondimensional_targets(stability[0.05]["design"])
+    if not quick:
+        for table in (8, 9, 10):
+            published = lower_level.PUBLISHED_TABLES[table]
+            targets[f"paper's Table {table} targets"] = tuple(published["target"][k] for k in
+                                                               ("EI_flap", "EI_lag", "GJ", "mass"))
+    return targets
+
+
+def summary(upper: dict, lower: dict) -> dict:
+    """The headline numbers (the keys the study promises in results.json)."""
+    baseline, vibration = upper["baseline"], upper["vibration_optimum"]
+    stability = {case.get("c"): case for case in upper["stability_optima"]}
+    return {
+        "vibration": {
+            "baseline_Jv": baseline["responses"]["J_v"],
+            "optimum_Jv": vibration["verified"]["responses"]["J_v"],
+            "reduction_percent": -vibration["verified"]["change_percent"]["J_v"],
+            "optimum_design": {NAMES[k]: v for k, v in vibration["design"].items()},
+            "response_surface_prediction_percent": vibration["rs_J_v_change_percent"],
+        },
+        "stability": {
+            "baseline_lag_damping_percent": baseline["responses"]["lag_damping_percent"],
+            "unconstrained": {
+                "damping_increase_percent": stability[None]["verified"]["change_percent"]["lag_damping_percent"],
+                "design": {NAMES[k]: v for k, v in stability[None]["design"].items()},
+                "change_percent": stability[None]["verified"]["change_percent"]},
+            "constrained": [{"c_percent": round(100 * c, 6),
+                             "damping_increase_percent": case["verified"]["change_percent"]["lag_damping_percent"],
+                             "change_percent": case["verified"]["change_percent"],
+                             "design": {NAMES[k]: v for k, v in case["design"].items()}}
+                            for c, case in sorted((c, s) for c, s in stability.items() if c is not None)],
+        },
+        "frequencies": {"baseline": [m["frequency_per_rev"] for m in upper["frequencies"]["baseline"]],
+                        "optimum": [m["frequency_per_rev"] for m in upper["frequencies"]["vibration_optimum"]],
+                        "mode_types": [m["type"] for m in upper["frequencies"]["baseline"]]},
+        "box_beams": {label: {material: {key: design[key] for key in
+                                         ("width_in", "height_in", "theta_deg", "ply_counts", "group_counts",
+                                          "relative_errors", "objective", "box_mass", "nonstructural_mass")}
+                              for material, design in result["materials"].items()}
+                      for label, result in lower.items()},
+    }
+
+
+def main(argv=None) -> dict:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="coarser rotor model and shorter GA (under a minute)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default murugan2005_out/)")
+    args = parser.parse_args(argv)
+    warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    seconds, started = {}, time.perf_counter()
+
+    upper = upper_level.run_upper_level(out, quick=args.quick)
+    seconds["upper level"] = time.perf_counter() - started
+    mark = time.perf_counter()
+    check = formulation_check.run_formulation_check(num_starts=5 if args.quick else 20)
+    seconds["formulation check"] = time.perf_counter() - mark
+    mark = time.perf_counter()
+    lower = {label: lower_level.design_box_beams(targets, quick=args.quick)
+             for label, targets in box_beam_targets(upper, args.quick).items()}
+    seconds["lower level"] = time.perf_counter() - mark
+    mark = time.perf_counter()
+    figures = plots.make_plots(upper, lower, out)
+    plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
+    seconds["plots and N2"] = time.perf_counter() - mark
+    seconds["total"] = time.perf_counter() - started
+
+    results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
+               "lower_level": lower, "figures": figures, "seconds": seconds}
+    (out / "results.json").write_text(json.dumps(results, indent=2))
+    text = report.markdown(results)
+    (out / "report.md").write_text(text)
+    print(text)
+    return results
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,788 @@
+"""Upper level of Murugan & Ganguli (2005), "Aeroelastic Stability Enhancement and Vibration
+Suppression in a Composite Helicopter Rotor", J. Aircraft 42(4): response-surface optimization of
+a uniform hingeless blade's flap, lag and torsional stiffness and mass at advance ratio 0.3.
+
+The analysis (one OpenMDAO model, :func:`analysis_problem`): the design variables ``EI_flap_nd``,
+``EI_lag_nd``, ``GJ_nd`` (over ``m0 Omega^2 R^4``) and ``mass_nd`` (over ``m0``) of Table 1 give
+the element properties (:class:`UniformBladeComp`; the polar inertia and the Lock number follow
+the mass), the ``murugan2005_helicopter`` trims in free flight (propulsive trim) at
+``mu = 0.3`` with 4 flap + 4 lag + 2 torsion modes, attached-flow unsteady aerodynamics and Drees
+inflow, and Floquet theory gives the modal damping about the trimmed periodic state. From its
+outputs:
+
+    J_v  = |F^4p| / (m0 Omega^2 R^2) + |M^4p| / (m0 Omega^2 R^3)                         (Eq. 7)
+    J_dn = |F_root^np| / (m0 Omega^2 R^2) + |M_root^np| / (m0 Omega^2 R^3),  n = 1, 2   (Eqs. 8-9)
+    zeta = -alpha/omega x 100 of the first lag mode (percent)                           (Eq. 4)
+
+``|F^np| = sqrt(sum_i (a_in^2 + b_in^2))`` over the three forces (and likewise the moments),
+with ``a_in``, ``b_in`` the cos and sin coefficients of load ``i`` in
+``x(psi) = a_0 + sum_n (a_n cos n psi + b_n sin n psi)``, exactly as ``RotorLoadsComp`` fits them
+on the collocation azimuths (``hub_loads_cos``/``_sin``: fixed frame at the rotor centre;
+``root_loads_cos``/``_sin``: one blade's root, rotating frame). So each component's n/rev
+magnitude is its ``*_nrev`` amplitude ``sqrt(a_n^2 + b_n^2)`` (half the peak-to-peak of that
+harmonic), and ``|F^np|`` is the Euclidean norm of the three amplitudes. ``m0 = 6.46 kg/m``,
+``Omega = 198.12/4.94 rad/s``, ``R = 4.94 m`` (Table 1): ``m0 Omega^2 R^2 = 253,565 N``.
+
+The paper's J_s is "the least damped lag mode"; its baseline 0.61 % is the first lag mode. In this
+model the higher lag modes (4.4, 11.3, 21.4/rev) are damped less than 0.05 % (no structural
+damping; docs/validation/stability.md), so J_s here is the first lag mode's ``-alpha/omega``.
+
+Design spaces (digest 002, section 1.5), coded ``x`` to physical ``p = p_0 + s x``:
+
+- ``"vibration"``: ``+-1`` is +-25 % of each stiffness (``s = 0.0027, 0.0067, 0.0015375``; the
+  paper prints 0.0015 for GJ, a rounding of 25 % of 0.00615) and +-5 % of the mass (0.05); the
+  optimization bounds are the CCD's axial distance, ``x in [-2, 2]^4`` (Table 2 lies there).
+- ``"stability"``: +-25 % of all four (mass 0.25), ``x in [-1, 1]^4``.
+
+Each space is sampled by the 25-run central composite design (2^4 factorial + 8 axial points at
+``alpha = 2`` + 1 centre run, :func:`run_doe`), fitted with quadratic response surfaces in the
+coded variables (Eq. 5, :func:`fit_surfaces`), and optimized on them by SLSQP from several seeded
+starts: Eqs. 10-11 (:func:`optimize_vibration`: min J_v, J_d1 and J_d2 at most their baseline
+values; J_v through the surface of ln J_v, see ``FITTED``) and Eqs. 12-14 (:func:`optimize_stability`: max zeta, unconstrained or with J_v, J_d1,
+J_d2 at most ``(1 + c)`` times their baseline values). Every optimum is verified by the analysis
+(the paper's Tables 2-5 are analysis values at the response-surface optimum); :func:`robustness`
+is Table 4. All results are plain dicts and lists (JSON-serialisable; NaN becomes None).
+
+Differences from the paper's analysis (UMARC-type: finite elements in space and time,
+Leishman-Beddoes): harmonic-balance collocation in time with a modal blade, no structural damping,
+NACA 0012 tables, Drees inflow (no wake, so none of a wake's higher-harmonic airloads: the 4/rev
+hub loads come from the modal response to the low harmonics and are governed by the modes'
+distance from 3-5/rev) and the assumed fuselage and tail rotor of ``murugan2005_helicopter``
+(its data file lists them). Absolute J values are not comparable with the paper's surfaces (whose
+scaling is unstated, digest 5.2); compare percent changes.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+
+from mdo_rotor.components.structures.uniform_blade_comp import UniformBladeComp
+from mdo_rotor.components.surrogates.recorded_cases import fit_recorded_cases
+from mdo_rotor.components.surrogates.response_surface import QuadraticResponseSurface
+from mdo_rotor.components.surrogates.response_surface_comp import ResponseSurfaceComp
+from mdo_rotor.components.surrogates.smt_adapter import single_threaded_blas
+from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
+from mdo_rotor.optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
+from mdo_rotor.specs import load
+
+
+VEHICLE = "murugan2005_helicopter"
+DESIGN_VARIABLES = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")
+BASELINE = (0.0108, 0.0268, 0.00615, 1.0)                # Table 1
+REFERENCE_MASS = 6.46                                     # m0, kg/m, Table 1
+ADVANCE_RATIO = 0.3
+GYRATION_RADIUS = 0.0283                                  # k_m/R: first torsion 4.551/rev (digest 2.2)
+MODE_COUNTS = {"flap": 4, "lag": 4, "torsion": 2}         # the paper's normal-mode basis
+RESPONSES = ("J_v", "J_d1", "J_d2", "lag_damping_percent")
+# Fitted besides the responses: ln J_v. J_v spans a factor of eight over the vibration CCD (modes
+# near 3-5/rev), and its quadratic surface predicts negative values, as the paper's Eq. 15 does;
+# the surface of ln J_v stays positive when exponentiated and is the vibration objective.
+FITTED = RESPONSES + ("log_J_v",)
+VIBRATION_HARMONIC = 4                                    # N_b/rev
+ROOT_HARMONICS = (1, 2)
+CCD_ALPHA = 2.0
+STABILITY_ALLOWANCES = (0.05, 0.10, 0.15, 0.20, 0.25)     # c of Eq. 14, Table 5
+ROBUSTNESS_PERTURBATION = 0.03                            # Table 4
+FEASIBILITY_TOLERANCE = 1e-6
+# Azimuths (a multiple of 4 above 16 for the 8/rev hub harmonics), beam elements, aerodynamic
+# annuli. Full: the 4/rev hub loads within about 5 % of a 20-annulus model; quick: about 20 %.
+DISCRETISATIONS = {"full": {"num_azimuth": 24, "num_elements": 10, "num_radial": 16},
+                   "quick": {"num_azimuth": 20, "num_elements": 6, "num_radial": 6}}
+# The paper's optima (physical, as printed) and what its analysis gave there (percent changes from
+# the baseline): Table 2 and the text (J_v about -15 %), the unconstrained stability optimum (text)
+# and Table 5.
+PAPER_OPTIMA = {
+    "vibration": {"design": (0.0062, 0.0134, 0.0033, 1.0999), "change_percent": {"J_v": -15.0}},
+    "stability_unconstrained": {"design": (0.0081, 0.0335, 0.0046, 0.75),
+                                "change_percent": {"lag_damping_percent": 125.0, "J_v": 59.0, "J_d1": 275.0}},
+    "stability_c05": {"design": (0.0081, 0.0335, 0.0051, 1.1847), "change_percent": {
+        "lag_damping_percent": 6.56, "J_v": -15.70, "J_d1": 12.32, "J_d2": -7.62}},
+    "stability_c10": {"design": (0.0081, 0.0335, 0.0050, 1.1728), "change_percent": {
+        "lag_damping_percent": 9.84, "J_v": -15.41, "J_d1": 13.79, "J_d2": -7.33}},
+    "stability_c15": {"design": (0.0081, 0.0335, 0.0049, 1.1616), "change_percent": {
+        "lag_damping_percent": 11.48, "J_v": -14.35, "J_d1": 15.27, "J_d2": -7.17}},
+    "stability_c20": {"design": (0.0081, 0.0335, 0.0048, 1.1508), "change_percent": {
+        "lag_damping_percent": 16.39, "J_v": -13.28, "J_d1": 17.21, "J_d2": -7.04}},
+    "stability_c25": {"design": (0.0081, 0.0335, 0.0047, 1.1405), "change_percent": {
+        "lag_damping_percent": 19.67, "J_v": -12.21, "J_d1": 18.91, "J_d2": -6.92}},
+}
+# Table 3 (per rev; mode number in the ascending order of the basis)
+PAPER_FREQUENCIES = {
+    "baseline": [("lag", 0.744, 1), ("flap", 1.146, 2), ("flap", 3.512, 3), ("torsion", 4.551, 5)],
+    "vibration": [("lag", 0.579, 1), ("flap", 1.105, 2), ("flap", 3.097, 3), ("torsion", 3.223, 4)],
+}
+_PROBLEM_NUMBERS = itertools.count(1)        # OpenMDAO wants every problem name unique
+RECORDED = list(FITTED) + ["frequencies_per_rev", "real_part_per_rev", "frequency_per_rev", "hub_loads_nrev",
+                              "root_loads_nrev", "collective", "cyclic_cos", "cyclic_sin", "shaft_angle", "CT_sigma"]
+
+
+# -- design spaces ----------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class DesignSpace:
+    """Coded design space ``p = BASELINE + scale x`` with optimization bounds ``|x_i| <= bound``.
+
+    ``scale`` (per coded unit, nondimensional like the variables) and ``bound`` (coded) as in
+    the module docstring."""
+
+    name: str
+    scale: tuple
+    bound: float
+    description: str
+
+    @property
+    def center(self) -> np.ndarray:
+        return np.array(BASELINE)
+
+    def to_physical(self, coded) -> np.ndarray:
+        """Physical design ``(4,)`` of coded ``x``: ``p = p_0 + s x``."""
+        return self.center + np.array(self.scale) * _vector(coded, "coded design")
+
+    def to_coded(self, design) -> np.ndarray:
+        """Coded ``x`` of a physical design (dict by name or 4 values)."""
+        return (_design_vector(design) - self.center) / np.array(self.scale)
+
+
+SPACES = {
+    "vibration": DesignSpace("vibration", (0.25 * 0.0108, 0.25 * 0.0268, 0.25 * 0.00615, 0.05), 2.0,
+                             "+-1 = +-25 % stiffness, +-5 % mass; bounds x in [-2, 2]^4 (Eqs. 10-11)"),
+    "stability": DesignSpace("stability", (0.25 * 0.0108, 0.25 * 0.0268, 0.25 * 0.00615, 0.25), 1.0,
+                             "+-1 = +-25 % of every variable; bounds x in [-1, 1]^4 (Eqs. 12-14)"),
+}
+
+
+def design_space(space) -> DesignSpace:
+    """The :class:`DesignSpace` of a name (``"vibration"``, ``"stability"``) or itself."""
+    if isinstance(space, DesignSpace):
+        return space
+    if space not in SPACES:
+        raise ValueError(f"unknown design space {space!r}; the spaces are {sorted(SPACES)}")
+    return SPACES[space]
+
+
+def _vector(values, label: str) -> np.ndarray:
+    vector = np.asarray(values, dtype=float)
+    if vector.shape != (len(DESIGN_VARIABLES),):
+        raise ValueError(f"{label} must have {len(DESIGN_VARIABLES)} values ({', '.join(DESIGN_VARIABLES)}), "
+                         f"got shape {vector.shape}")
+    if not np.all(np.isfinite(vector)):
+        raise ValueError(f"{label} must be finite, got {vector.tolist()}")
+    return vector
+
+
+def _design_vector(design) -> np.ndarray:
+    """4 physical values from a dict ``{name: value}`` or a sequence in DESIGN_VARIABLES order."""
+    if isinstance(design, dict):
+        missing = [name for name in DESIGN_VARIABLES if name not in design]
+        extra = sorted(set(design) - set(DESIGN_VARIABLES))
+        if missing or extra:
+            raise ValueError(f"a design needs exactly {list(DESIGN_VARIABLES)}; missing {missing}, unknown {extra}")
+        design = [design[name] for name in DESIGN_VARIABLES]
+    vector = _vector(design, "design")
+    if np.any(vector <= 0.0):
+        bad = [name for name, value in zip(DESIGN_VARIABLES, vector) if value <= 0.0]
+        raise ValueError(f"stiffness and mass must be positive; {', '.join(bad)} are not: {vector.tolist()}")
+    return vector
+
+
+def coded_to_physical(space, coded) -> dict:
+    """``{name: value}`` of the physical design at coded ``x`` in ``space``."""
+    return dict(zip(DESIGN_VARIABLES, design_space(space).to_physical(coded).tolist()))
+
+
+def physical_to_coded(space, design) -> list:
+    """Coded ``x`` (list of 4) of a physical design in ``space``."""
+    return design_space(space).to_coded(design).tolist()
+
+
+def percent_change(value, reference) -> float:
+    """``100 (value/reference - 1)``."""
+    return 100.0 * (float(value) / float(reference) - 1.0)
+
+
+# -- the objective functions ------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=1)
+def load_reference() -> tuple:
+    """``(m0 Omega^2 R^2 (N), m0 Omega^2 R^3 (N*m))`` of Table 1's rotor."""
+    rotor = load(VEHICLE).main_rotor
+    force = REFERENCE_MASS * rotor.rotor_speed**2 * rotor.radius**2
+    return force, force * rotor.radius
+
+
+def load_index(cos, sin, harmonic: int, force_reference: float, moment_reference: float):
+    """``|F^np|/F_ref + |M^np|/M_ref`` of the n/rev harmonic (Eqs. 7-9) and its gradients.
+
+    Parameters
+    ----------
+    cos, sin : array, shape (H + 1, 6)
+        Harmonic coefficients 0..H of ``[Fx, Fy, Fz, Mx, My, Mz]`` (N, N*m).
+    harmonic : int
+        ``n``, at most ``H``.
+    force_reference, moment_reference : float
+        N and N*m.
+
+    Returns
+    -------
+    value : float
+    d_cos, d_sin : ndarray, shape (6,)
+        Derivatives with respect to row ``n`` of ``cos`` and ``sin`` (zero where a norm is zero).
+    """
+    cos, sin = np.asarray(cos), np.asarray(sin)
+    if cos.ndim != 2 or cos.shape[1] != 6 or sin.shape != cos.shape:
+        raise ValueError(f"cos and sin must both be (harmonics, 6), got {cos.shape} and {sin.shape}")
+    if not 0 < harmonic < cos.shape[0]:
+        raise ValueError(f"harmonic {harmonic} is not among the 1..{cos.shape[0] - 1}/rev coefficients given")
+    dtype = np.result_type(cos, sin, float)          # complex under complex step
+    value, d_cos, d_sin = 0.0, np.zeros(6, dtype=dtype), np.zeros(6, dtype=dtype)
+    for part, reference in ((slice(0, 3), force_reference), (slice(3, 6), moment_reference)):
+        a, b = cos[harmonic, part], sin[harmonic, part]
+        norm = np.sqrt(np.sum(a * a + b * b))
+        value = value + norm / reference
+        if norm.real > 0.0:
+            d_cos[part], d_sin[part] = a / (norm * reference), b / (norm * reference)
+    return value, d_cos, d_sin
+
+
+class HubLoadIndexComp(om.ExplicitComponent):
+    """Vibration index J_v (Eq. 7, fixed-frame hub loads at ``vibration_harmonic``/rev) and the
+    blade-root dynamic-load indices J_dn (Eqs. 8-9, rotating frame, ``n`` in ``root_harmonics``)
+    from the load harmonics of ``RotorLoadsComp`` (module docstring). Analytic partials."""
+
+    def initialize(self):
+        self.options.declare("max_harmonic", types=int, lower=1, desc="highest harmonic of the inputs (2 N_b)")
+        self.options.declare("vibration_harmonic", types=int, default=VIBRATION_HARMONIC, lower=1,
+                             desc="n/rev of the hub loads in J_v")
+        self.options.declare("root_harmonics", types=tuple, default=ROOT_HARMONICS,
+                             desc="n/rev of the root loads, one output J_d<n> each")
+        self.options.declare("force_reference", types=float, desc="m0 Omega^2 R^2 (N)")
+        self.options.declare("moment_reference", types=float, desc="m0 Omega^2 R^3 (N*m)")
+
+    def setup(self):
+        h = self.options["max_harmonic"]
+        harmonics = (self.options["vibration_harmonic"],) + tuple(self.options["root_harmonics"])
+        if any(not isinstance(n, int) or not 0 < n <= h for n in harmonics):
+            raise ValueError(f"{self.msginfo}: harmonics {harmonics} must be integers in 1..{h}")
+        for frame in ("hub", "root"):
+            for part in ("cos", "sin"):
+                self.add_input(f"{frame}_loads_{part}", val=np.zeros((h + 1, 6)),
+                               desc=f"{frame} load harmonic {part} coefficients 0..{h}/rev (N, N*m)")
+        self.add_output("J_v", val=0.0, desc="4/rev hub-load vibration index, Eq. 7")
+        for n in self.options["root_harmonics"]:
+            self.add_output(f"J_d{n}", val=0.0, desc=f"{n}/rev blade-root load index, Eqs. 8-9")
+
+    def _indices(self):
+        yield "J_v", "hub", self.options["vibration_harmonic"]
+        for n in self.options["root_harmonics"]:
+            yield f"J_d{n}", "root", n
+
+    def setup_partials(self):
+        for out, frame, n in self._indices():
+            cols = 6 * n + np.arange(6)
+            for part in ("cos", "sin"):
+                self.declare_partials(out, f"{frame}_loads_{part}", rows=np.zeros(6, dtype=int), cols=cols)
+
+    def compute(self, inputs, outputs):
+        refs = self.options["force_reference"], self.options["moment_reference"]
+        for out, frame, n in self._indices():
+            outputs[out] = load_index(inputs[f"{frame}_loads_cos"], inputs[f"{frame}_loads_sin"], n, *refs)[0]
+
+    def compute_partials(self, inputs, partials):
+        refs = self.options["force_reference"], self.options["moment_reference"]
+        for out, frame, n in self._indices():
+            _, d_cos, d_sin = load_index(inputs[f"{frame}_loads_cos"], inputs[f"{frame}_loads_sin"], n, *refs)
+            partials[out, f"{frame}_loads_cos"] = d_cos
+            partials[out, f"{frame}_loads_sin"] = d_sin
+
+
+# -- the analysis -----------------------------------------------------------------------------
+
+def discretisation(quick: bool = False) -> dict:
+    """Azimuths, beam elements and aerodynamic annuli of the full or quick analysis."""
+    return dict(DISCRETISATIONS["quick" if quick else "full"])
+
+
+def _build_problem(quick: bool, name: str) -> om.Problem:
+    """The analysis model, not yet set up."""
+    vehicle = load(VEHICLE)
+    rotor = vehicle.main_rotor
+    grid = discretisation(quick)
+    problem = om.Problem(name=_unique(name), reports=False)
+    model = problem.model
+    model.add_subsystem("blade", UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_MASS,
+                                                  radius=rotor.radius, rotor_speed=rotor.rotor_speed,
+                                                  gyration_radius=GYRATION_RADIUS), promotes=["*"])
+    group = TrimmedVehicleGroup(vehicle=vehicle, inflow="linear", unsteady=True, stability=True,
+                                mode_counts=MODE_COUNTS, **grid)
+    model.add_subsystem("rotor", group, promotes=["*"])
+    force, moment = load_reference()
+    model.add_subsystem("indices", HubLoadIndexComp(max_harmonic=2 * rotor.num_blades, force_reference=force,
+                                                    moment_reference=moment), promotes=["*"])
+    # Eq. 4 for the first lag mode: BladeModesComp orders the basis flap, lag, torsion
+    first_lag = MODE_COUNTS["flap"]
+    model.add_subsystem("lag_damping", om.ExecComp("lag_damping_percent = -100.0 * real_part / frequency",
+                                                   has_diag_partials=True),
+                        promotes_outputs=["lag_damping_percent"])
+    model.connect("real_part_per_rev", "lag_damping.real_part", src_indices=[first_lag])
+    model.connect("frequency_per_rev", "lag_damping.frequency", src_indices=[first_lag])
+    model.add_subsystem("log_vibration", om.ExecComp("log_J_v = log(J_v)", has_diag_partials=True), promotes=["*"])
+    return problem
+
+
+def _unique(name: str) -> str:
+    return f"{name}_{next(_PROBLEM_NUMBERS)}"
+
+
+def _set_baseline(problem: om.Problem) -> None:
+    rotor = load(VEHICLE).main_rotor
+    problem.set_val("flight_speed", ADVANCE_RATIO * rotor.tip_speed, units="m/s")
+    for name, value in zip(DESIGN_VARIABLES, BASELINE):
+        problem.set_val(name, value)
+
+
+def analysis_problem(quick: bool = False, space=None, name: str | None = None) -> om.Problem:
+    """The set-up analysis problem at the Table 1 baseline (``run_model`` runs it).
+
+    Inputs ``EI_flap_nd``, ``EI_lag_nd``, ``GJ_nd``, ``mass_nd``; outputs ``J_v``, ``J_d1``,
+    ``J_d2``, ``lag_damping_percent``, ``frequencies_per_rev`` (vacuum, per rev, flap modes, lag
+    modes, torsion modes), ``real_part_per_rev`` and ``frequency_per_rev`` (Floquet), the trim.
+    With ``space`` the four inputs are design variables bounded at the coded levels +-1 of that
+    space (what :class:`CentralCompositeGenerator` maps its factorial points to)."""
+    problem = _build_problem(quick, name or f"murugan2005_analysis{'_quick' if quick else ''}")
+    if space is not None:
+        _add_design_variables(problem, design_space(space))
+    problem.setup()
+    _set_baseline(problem)
+    return problem
+
+
+def _add_design_variables(problem: om.Problem, space: DesignSpace) -> None:
+    lower, upper = space.to_physical(-np.ones(4)), space.to_physical(np.ones(4))
+    for name, low, high in zip(DESIGN_VARIABLES, lower, upper):
+        problem.model.add_design_var(name, lower=low, upper=high)
+
+
+def mode_table(problem: om.Problem) -> list:
+    """One dict per mode of the basis, ascending in vacuum frequency (the paper's mode numbers,
+    Table 3): ``mode_number``, ``type``, ``frequency_per_rev`` (vacuum), and the Floquet
+    ``floquet_frequency_per_rev``, ``real_part_per_rev`` and ``damping_percent`` (Eq. 4)."""
+    types = problem.model.rotor.mode_types
+    vacuum = problem.get_val("frequencies_per_rev")
+    sigma, omega = problem.get_val("real_part_per_rev"), problem.get_val("frequency_per_rev")
+    order = np.argsort(vacuum)
+    return [{"mode_number": rank + 1, "type": types[k], "frequency_per_rev": float(vacuum[k]),
+             "floquet_frequency_per_rev": float(omega[k]), "real_part_per_rev": float(sigma[k]),
+             "damping_percent": float(-100.0 * sigma[k] / omega[k]) if omega[k] > 0 else None}
+            for rank, k in enumerate(order)]
+
+
+@functools.lru_cache(maxsize=2)
+def _shared_problem(quick: bool) -> om.Problem:
+    """One analysis problem per discretisation, reused by :func:`evaluate` (each run starts from
+    the classical trim guess, so results do not depend on the previous design)."""
+    return analysis_problem(quick)
+
+
+def evaluate(design, quick: bool = False) -> dict:
+    """Analysis of one physical design (dict by name or 4 values): ``design``, ``success``,
+    ``message``, ``responses`` (J_v, J_d1, J_d2, lag_damping_percent; None if the analysis
+    failed), ``hub_loads_4rev`` (:func:`hub_load_components`), ``modes`` (:func:`mode_table`),
+    ``seconds``."""
+    vector = _design_vector(design)
+    problem = _shared_problem(bool(quick))
+    for name, value in zip(DESIGN_VARIABLES, vector):
+        problem.set_val(name, value)
+    started = time.perf_counter()
+    result = {"design": dict(zip(DESIGN_VARIABLES, vector.tolist()))}
+    try:
+        with single_threaded_blas():
+            problem.run_model()
+    except om.AnalysisError as failure:
+        message = str(failure).strip().splitlines()
+        return {**result, "success": False, "message": message[-1] if message else "analysis failed",
+                "responses": None, "hub_loads_4rev": None, "modes": None, "seconds": time.perf_counter() - started}
+    responses = {name: float(problem.get_val(name)[0]) for name in RESPONSES}
+    return {**result, "success": True, "message": "", "responses": responses,
+            "hub_loads_4rev": hub_load_components(problem), "modes": mode_table(problem),
+            "seconds": time.perf_counter() - started}
+
+
+def hub_load_components(problem: om.Problem) -> dict:
+    """The 4/rev fixed-frame hub load amplitudes ``Fx, Fy, Fz`` over ``m0 Omega^2 R^2`` and
+    ``Mx, My, Mz`` over ``m0 Omega^2 R^3`` (the paper's Figs. 2-3; X aft, Y to the advancing
+    side, Z up)."""
+    amplitudes = problem.get_val("hub_loads_nrev")[VIBRATION_HARMONIC]
+    force, moment = load_reference()
+    scales = (force,) * 3 + (moment,) * 3
+    return {name: float(a / scale) for name, a, scale in zip(("Fx", "Fy", "Fz", "Mx", "My", "Mz"), amplitudes, scales)}
+
+
+@functools.lru_cache(maxsize=2)
+def _baseline(quick: bool) -> dict:
+    baseline = evaluate(BASELINE, quick)
+    if not baseline["success"]:
+        raise om.AnalysisError(f"the baseline analysis failed: {baseline['message']}")
+    return baseline
+
+
+def verify(design, quick: bool = False) -> dict:
+    """:func:`evaluate` of ``design`` with the percent changes of its responses from the
+    baseline analysis (``change_percent``; the damping change is the "increase in damping" of
+    Table 5) and of its variables (``design_change_percent``); ``baseline`` and ``change_percent``
+    are None if the analysis failed."""
+    result = evaluate(design, quick)
+    result["design_change_percent"] = {name: percent_change(result["design"][name], base)
+                                       for name, base in zip(DESIGN_VARIABLES, BASELINE)}
+    result["baseline"] = result["change_percent"] = None
+    if result["success"]:
+        baseline = _baseline(bool(quick))["responses"]
+        result["baseline"] = baseline
+        result["change_percent"] = {name: percent_change(result["responses"][name], baseline[name])
+                                    for name in RESPONSES}
+    return _jsonable(result)
+
+
+# -- design of experiments and response surfaces ----------------------------------------------
+
+def run_doe(space, quick: bool = False, recorder_path=None) -> dict:
+    """The 25-run central composite design (alpha = 2, one centre run) of ``space``, recorded
+    by ``CaseStatusDOEDriver`` in ``recorder_path`` (default ``<space>_doe.sql`` here): a failed
+    analysis is recorded as failed and the design goes on.
+
+    Returns ``space``, ``recorder_path``, ``quick``, ``cases`` (one dict per run in CCD order:
+    ``name``, ``coded``, ``design``, ``success``, ``message``, ``responses`` or None,
+    ``frequencies_per_rev``), ``num_failed``, ``seconds``."""
+    space = design_space(space)
+    path = Path(recorder_path or f"{space.name}_doe.sql").resolve()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    problem = _build_problem(quick, f"murugan2005_{space.name}_doe")
+    _add_design_variables(problem, space)
+    problem.driver = CaseStatusDOEDriver(CentralCompositeGenerator(alpha=CCD_ALPHA, center_points=1,
+                                                                   bounds_at="factorial"))
+    problem.driver.recording_options["includes"] = RECORDED
+    problem.driver.add_recorder(om.SqliteRecorder(str(path)))
+    problem.setup()
+    _set_baseline(problem)
+    started = time.perf_counter()
+    with single_threaded_blas():
+        problem.run_driver()
+    seconds = time.perf_counter() - started
+    problem.cleanup()
+    cases = read_doe(path, space)
+    return _jsonable({"space": space.name, "recorder_path": str(path), "quick": bool(quick), "cases": cases,
+                      "num_failed": sum(not case["success"] for case in cases), "seconds": seconds})
+
+
+def read_doe(recorder_path, space) -> list:
+    """The recorded cases of a :func:`run_doe` recording, as in its ``cases``."""
+    space = design_space(space)
+    reader = om.CaseReader(str(recorder_path))
+    cases = []
+    for case in reader.get_cases("driver", recurse=False):
+        design = np.array([float(np.ravel(case.get_val(name))[0]) for name in DESIGN_VARIABLES])
+        entry = {"name": case.name, "coded": space.to_coded(design).round(12).tolist(),
+                 "design": dict(zip(DESIGN_VARIABLES, design.tolist())), "success": bool(case.success)}
+        if case.success:
+            entry.update(message="", responses={name: float(np.ravel(case.get_val(name))[0]) for name in RESPONSES},
+                         frequencies_per_rev=np.ravel(case.get_val("frequencies_per_rev")).tolist())
+        else:
+            lines = (case.msg or "").strip().splitlines()
+            entry.update(message=lines[-1].strip() if lines else "failed", responses=None, frequencies_per_rev=None)
+        cases.append(entry)
+    return cases
+
+
+def fit_surfaces(doe, space=None) -> dict:
+    """Quadratic response surfaces (Eq. 5) of J_v, J_d1, J_d2 and lag damping in the coded
+    variables of the space, from a :func:`run_doe` result (or its recording path and ``space``).
+
+    Returns ``space``, ``coefficient_names`` (b0, b1..b4, b12..b34, b11..b44: the order of Eqs.
+    15-21), ``surfaces`` (per response: ``coefficients`` and the fit statistics ``r_squared``,
+    ``adjusted_r_squared``, ``rms_error``, ``loo_rms_error`` and ``loo_max_error`` (RMS and
+    largest leave-one-out residual over the cases that can be left out), ``loo_rms_error_percent``
+    (of the intercept), ``loo_residuals``, ``unit_leverage_cases``), ``used_cases``,
+    ``skipped_cases``. With alpha = 2 and one centre run the centre run has unit leverage (the
+    other 24 lie on the sphere |x| = 2): the intercept is exactly the baseline analysis and the
+    centre run cannot be left out (docs/theory/optimization_doe.md)."""
+    if isinstance(doe, dict):
+        path, space = doe["recorder_path"], doe["space"] if space is None else space
+    else:
+        path = doe
+    if space is None:
+        raise ValueError("fit_surfaces needs the design space of a recording path: 'vibration' or 'stability'")
+    space = design_space(space)
+    coding = {name: (center, scale) for name, center, scale in zip(DESIGN_VARIABLES, BASELINE, space.scale)}
+    fit = fit_recorded_cases(str(path), inputs=list(DESIGN_VARIABLES), responses=list(FITTED), coding=coding)
+    surfaces = {}
+    for name in FITTED:
+        surface = fit[name]
+        stats = surface.statistics
+        loo = stats.loo_residuals[np.isfinite(stats.loo_residuals)]
+        loo_rms = float(np.sqrt(np.mean(loo**2))) if loo.size else math.nan
+        surfaces[name] = {"coefficients": surface.coefficients.tolist(), "r_squared": stats.r_squared,
+                          "adjusted_r_squared": stats.adjusted_r_squared, "rms_error": stats.rms_error,
+                          "loo_rms_error": loo_rms, "loo_max_error": float(np.max(np.abs(loo))) if loo.size else None,
+                          "loo_rms_error_percent": 100.0 * loo_rms / abs(surface.coefficients[0]),
+                          "loo_residuals": stats.loo_residuals.tolist(),
+                          "unit_leverage_cases": [fit.used_cases[i] for i in stats.unit_leverage_cases]}
+    names = fit[RESPONSES[0]].coefficient_names
+    return _jsonable({"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in
+                                                               enumerate(DESIGN_VARIABLES)],
+                      "coefficient_names": names, "surfaces": surfaces, "used_cases": list(fit.used_cases),
+                      "skipped_cases": [{"name": c.name, "reason": c.reason} for c in fit.skipped_cases]})
+
+
+def response_surfaces(surfaces) -> dict:
+    """``{response: QuadraticResponseSurface}`` in the coded vector input ``x`` (4,) from a
+    :func:`fit_surfaces` result (or any dict of the same layout with ``coefficients``)."""
+    try:
+        entries = surfaces["surfaces"]
+    except (KeyError, TypeError):
+        raise ValueError("surfaces must be a fit_surfaces result: a dict with 'space' and 'surfaces'") from None
+    return {name: QuadraticResponseSurface(entry["coefficients"], [("x", len(DESIGN_VARIABLES))], name=name)
+            for name, entry in entries.items()}
+
+
+# -- optimization on the response surfaces ----------------------------------------------------
+
+def _start_points(bound: float, starts: int, seed: int) -> np.ndarray:
+    """The centre, then seeded uniform points in the box ``[-bound, bound]^4``."""
+    if isinstance(starts, bool) or not isinstance(starts, int) or starts < 1:
+        raise ValueError(f"starts must be a positive integer, got {starts!r}")
+    rng = np.random.default_rng(seed)
+    return np.vstack([np.zeros(len(DESIGN_VARIABLES)), rng.uniform(-bound, bound, (starts - 1, len(DESIGN_VARIABLES)))])
+
+
+def _optimize(rs: dict, objective: str, maximize: bool, limits: dict, bound: float, starts: int, seed: int) -> dict:
+    """SLSQP on the response surfaces from every start point: the best feasible optimum (the
+    least infeasible if none is) and a summary of each start (``violation``: the largest
+    constraint excess relative to its limit)."""
+    names = [objective] + list(limits)
+    missing = [name for name in names if name not in rs]
+    if missing:
+        raise ValueError(f"the response surfaces lack {missing}; they have {sorted(rs)}")
+    problem = om.Problem(name=_unique(f"murugan2005_rs_{objective}"), reports=False)
+    problem.model.add_subsystem("rs", ResponseSurfaceComp(surfaces={name: rs[name] for name in names}),
+                                promotes=["*"])
+    problem.model.add_design_var("x", lower=-bound, upper=bound)
+    # scaled by the baseline values (J_v is of order 1e-3), so SLSQP's tolerances are relative
+    zero = np.zeros(len(DESIGN_VARIABLES))
+    reference = abs(float(rs[objective](zero))) or 1.0
+    problem.model.add_objective(objective, ref=-reference if maximize else reference)
+    for name, upper in limits.items():
+        problem.model.add_constraint(name, upper=upper, ref=abs(upper) or 1.0)
+    problem.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", tol=1e-10, maxiter=200, disp=False)
+    problem.setup()
+    runs = []
+    for start in _start_points(bound, starts, seed):
+        problem.set_val("x", start)
+        problem.run_driver()
+        x = np.clip(problem.get_val("x"), -bound, bound)
+        problem.set_val("x", x)
+        problem.run_model()
+        values = {name: float(problem.get_val(name)[0]) for name in names}
+        violation = max([0.0] + [(values[name] - upper) / (abs(upper) or 1.0) for name, upper in limits.items()])
+        runs.append({"start": start.tolist(), "coded": x.tolist(), "objective": values[objective],
+                     "violation": violation, "values": values})
+    feasible = [run for run in runs if run["violation"] <= FEASIBILITY_TOLERANCE]
+    sign = -1.0 if maximize else 1.0
+    best = min(feasible, key=lambda r: sign * r["objective"]) if feasible else min(runs, key=lambda r: r["violation"])
+    return {"best": best, "feasible": bool(feasible), "runs": runs}
+
+
+def _optimum_report(problem_name: str, space: DesignSpace, rs: dict, search: dict, limits: dict,
+                    verify_design: bool, quick: bool) -> dict:
+    best = search["best"]
+    x = np.array(best["coded"])
+    design = space.to_physical(x)
+    baseline = {name: float(surface(np.zeros(len(DESIGN_VARIABLES)))) for name, surface in rs.items()}
+    prediction = {name: float(surface(x)) for name, surface in rs.items()}
+    result = {"problem": problem_name, "space": space.name, "coded": x.tolist(),
+              "design": dict(zip(DESIGN_VARIABLES, design.tolist())),
+              "design_change_percent": {n: percent_change(v, b) for n, v, b in zip(DESIGN_VARIABLES, design, BASELINE)},
+              "at_bound": [bool(abs(abs(xi) - space.bound) < 1e-6) for xi in x],
+              "constraint_limits": limits, "feasible": search["feasible"],
+              "active_constraints": [name for name, upper in limits.items()
+                                     if prediction[name] >= upper - 1e-6 * (abs(upper) or 1.0)],
+              "rs_baseline": baseline, "rs_prediction": prediction,
+              "rs_change_percent": {name: percent_change(prediction[name], baseline[name]) for name in prediction},
+              "starts": [{k: run[k] for k in ("start", "coded", "objective", "violation")} for run in search["runs"]]}
+    if verify_design:
+        result["verified"] = verify(design, quick)
+    return _jsonable(result)
+
+
+def _checked_space(surfaces, expected: str) -> DesignSpace:
+    space = surfaces.get("space") if isinstance(surfaces, dict) else None
+    if space != expected:
+        raise ValueError(f"these response surfaces are of the {space!r} design space; this problem needs "
+                         f"the {expected!r} space's (fit_surfaces of run_doe('{expected}', ...))")
+    return design_space(space)
+
+
+def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: bool = True, quick: bool = False,
+                       starts: int = 8, seed: int = 0) -> dict:
+    """Eqs. 10-11 on the vibration space's surfaces: minimize J_v subject to
+    ``J_d1 <= J_d1^0`` and ``J_d2 <= J_d2^0`` (the surfaces' values at the baseline, i.e. the
+    baseline analysis, see :func:`fit_surfaces`), ``x in [-2, 2]^4``; SLSQP from the centre and
+    ``starts - 1`` seeded random points. ``objective``: the surface of ``log_J_v`` (default; the
+    same minimizer as J_v, and positive J_v predictions) or of ``J_v`` itself (the paper's Eq. 15
+    form, which here, as in the paper, predicts negative vibration).
+
+    Returns ``coded``, ``design`` (Table 2), ``design_change_percent``, ``at_bound``,
+    ``rs_prediction``, ``rs_change_percent``, ``rs_J_v_change_percent`` (the predicted J_v change,
+    from ``exp(log_J_v)`` for the default objective), ``active_constraints``, ``feasible``,
+    ``starts`` and, with ``verify_optimum``, ``verified`` (:func:`verify`: the analysis at the
+    optimum, with ``change_percent``; the paper's 15 % J_v reduction is such a value)."""
+    if objective not in ("log_J_v", "J_v"):
+        raise ValueError(f"objective must be 'log_J_v' or 'J_v', got {objective!r}")
+    space = _checked_space(surfaces, "vibration")
+    rs = response_surfaces(surfaces)
+    zero = np.zeros(len(DESIGN_VARIABLES))
+    limits = {name: float(rs[name](zero)) for name in ("J_d1", "J_d2")}
+    search = _optimize(rs, objective, False, limits, space.bound, starts, seed)
+    report = _optimum_report("vibration", space, rs, search, limits, verify_optimum, quick)
+    report["objective"] = objective
+    predicted = report["rs_prediction"]
+    if objective == "log_J_v":
+        report["rs_J_v_change_percent"] = 100.0 * (math.exp(predicted["log_J_v"] - report["rs_baseline"]["log_J_v"]) - 1)
+    else:
+        report["rs_J_v_change_percent"] = report["rs_change_percent"]["J_v"]
+    return report
+
+
+def optimize_stability(surfaces, c: float | None = None, *, verify_optimum: bool = True, quick: bool = False,
+                       starts: int = 8, seed: int = 0) -> dict:
+    """Eqs. 12-14 on the stability space's surfaces: maximize the first-lag damping with
+    ``x in [-1, 1]^4``, unconstrained (``c=None``) or with J_v, J_d1 and J_d2 at most ``(1 + c)``
+    times their baseline values (``c`` a fraction: 0.05 for the paper's 5 %, Eq. 22). Returns
+    as :func:`optimize_vibration`, with ``c``; ``verified["change_percent"]`` is a Table 5 row."""
+    space = _checked_space(surfaces, "stability")
+    if c is not None and (isinstance(c, bool) or not isinstance(c, (int, float)) or not math.isfinite(c) or c < 0):
+        raise ValueError(f"c is the allowed fractional growth of J_v, J_d1 and J_d2 (0.05 for 5 %), or None for "
+                         f"the unconstrained problem; got {c!r}")
+    rs = response_surfaces(surfaces)
+    zero = np.zeros(len(DESIGN_VARIABLES))
+    limits = {} if c is None else {name: (1.0 + c) * float(rs[name](zero)) for name in ("J_v", "J_d1", "J_d2")}
+    search = _optimize(rs, "lag_damping_percent", True, limits, space.bound, starts, seed)
+    result = _optimum_report("stability", space, rs, search, limits, verify_optimum, quick)
+    result["c"] = c
+    return result
+
+
+def stability_sweep(surfaces, allowances=(None,) + STABILITY_ALLOWANCES, **options) -> list:
+    """:func:`optimize_stability` for each ``c`` (default: unconstrained, then Table 5's 5-25 %)."""
+    return [optimize_stability(surfaces, c, **options) for c in allowances]
+
+
+def robustness(design, quick: bool = False, perturbation: float = ROBUSTNESS_PERTURBATION) -> dict:
+    """Table 4: each variable ``+-perturbation`` (fraction) about ``design`` with the others
+    held, by the analysis; J_v's change from the baseline analysis in percent.
+
+    Returns ``design``, ``J_v_change_percent`` at the design itself, ``rows`` (per variable:
+    ``variable``, ``plus`` and ``minus`` with ``value``, ``J_v``, ``J_v_change_percent``, None if
+    the analysis failed) and ``mean_change_percent`` over the successful perturbed analyses."""
+    if isinstance(perturbation, bool) or not isinstance(perturbation, (int, float)) or not 0 < perturbation < 1:
+        raise ValueError(f"perturbation must be a fraction in (0, 1), got {perturbation!r}")
+    center = _design_vector(design)
+    reference = _baseline(bool(quick))["responses"]["J_v"]
+
+    def point(vector):
+        result = evaluate(vector, quick)
+        value = result["responses"]["J_v"] if result["success"] else None
+        return value, None if value is None else percent_change(value, reference)
+
+    at_design, change = point(center)
+    rows, changes = [], []
+    for i, name in enumerate(DESIGN_VARIABLES):
+        row = {"variable": name}
+        for label, sign in (("plus", 1.0), ("minus", -1.0)):
+            vector = center.copy()
+            vector[i] *= 1.0 + sign * perturbation
+            value, delta = point(vector)
+            row[label] = {"value": float(vector[i]), "J_v": value, "J_v_change_percent": delta}
+            if delta is not None:
+                changes.append(delta)
+        rows.append(row)
+    return _jsonable({"design": dict(zip(DESIGN_VARIABLES, center.tolist())), "perturbation": perturbation,
+                      "J_v": at_design, "J_v_change_percent": change, "rows": rows,
+                      "mean_change_percent": float(np.mean(changes)) if changes else None})
+
+
+# -- the whole upper level --------------------------------------------------------------------
+
+def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0) -> dict:
+    """Both problems end to end: the baseline analysis, the two 25-run designs (recorded in
+    ``out_dir/<space>_doe.sql``), their surfaces, the vibration optimum with its Table 3
+    frequencies and Table 4 robustness, and the unconstrained and Table 5 stability optima, all
+    verified by the analysis, and this analysis at the paper's own optima (``paper_optima``, with
+    the paper's percent changes beside ours). Returns one JSON-serialisable dict with
+    ``seconds`` per step."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    seconds, started = {}, time.perf_counter()
+
+    def timed(label, function, *args, **kwargs):
+        start = time.perf_counter()
+        value = function(*args, **kwargs)
+        seconds[label] = time.perf_counter() - start
+        return value
+
+    baseline = timed("baseline", verify, BASELINE, quick)
+    results = {"quick": bool(quick), "discretisation": discretisation(quick), "baseline": baseline}
+    for name in SPACES:
+        doe = timed(f"{name}_doe", run_doe, name, quick, out / f"{name}_doe.sql")
+        results[f"{name}_doe"] = doe
+        results[f"{name}_surfaces"] = timed(f"{name}_fit", fit_surfaces, doe)
+    options = {"quick": quick, "starts": starts, "seed": seed}
+    vibration = timed("vibration_optimum", optimize_vibration, results["vibration_surfaces"], **options)
+    results["vibration_optimum"] = vibration
+    results["robustness"] = timed("robustness", robustness, vibration["design"], quick)
+    results["stability_optima"] = timed("stability_optima", stability_sweep, results["stability_surfaces"],
+                                        **options)
+    results["frequencies"] = {"baseline": baseline["modes"], "vibration_optimum": vibration["verified"]["modes"]}
+    results["paper_optima"] = timed("paper_optima", lambda: {
+        label: {"paper_change_percent": entry["change_percent"], **verify(entry["design"], quick)}
+        for label, entry in PAPER_OPTIMA.items()})
+    seconds["total"] = time.perf_counter() - started
+    results["seconds"] = seconds
+    return _jsonable(results)
+
+
+def ccd_points() -> list:
+    """The 25 coded points in run order (factorial, axial at +-2, centre)."""
+    return central_composite_design(len(DESIGN_VARIABLES), alpha=CCD_ALPHA, center_points=1).tolist()
+
+
+def _jsonable(value):
+    """Plain Python values: numpy scalars and arrays to floats and lists, NaN and inf to None."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return float(value) if math.isfinite(value) else None
+    return value
+
+
+__all__ = ["BASELINE", "DESIGN_VARIABLES", "DesignSpace", "HubLoadIndexComp", "PAPER_FREQUENCIES", "PAPER_OPTIMA",
+           "RESPONSES", "SPACES",
+           "analysis_problem", "ccd_points", "coded_to_physical", "design_space", "discretisation", "evaluate",
+           "hub_load_components",
+           "fit_surfaces", "load_index", "load_reference", "mode_table", "optimize_stability", "optimize_vibration",
+           "percent_change", "physical_to_coded", "read_doe", "response_surfaces", "robustness", "run_doe",
+           "run_upper_level", "stability_sweep", "verify"]
