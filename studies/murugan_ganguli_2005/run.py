@@ -36,6 +36,7 @@ import upper_level  # noqa: E402
 
 ALIASES = ("murugan2005",)
 DEFAULT_OUT = Path("murugan2005_out")
+OPTIMUM_TARGETS = "our vibration optimum"        # the box beams of results.json's box_beams
 NAMES = dict(zip(upper_level.DESIGN_VARIABLES, ("EI_flap", "EI_lag", "GJ", "mass")))
 
 
@@ -48,7 +49,7 @@ def box_beam_targets(upper: dict, quick: bool) -> dict:
     """The stiffness and mass targets of the lower level: the baseline (Table 7), our own
     upper-level optima, and (full run) the paper's optima of Tables 8-10."""
     targets = {"baseline (Table 7)": upper_level.BASELINE,
-               "our vibration optimum": nondimensional_targets(upper["vibration_optimum"]["design"])}
+               OPTIMUM_TARGETS: nondimensional_targets(upper["vibration_optimum"]["design"])}
     stability = {case.get("c"): case for case in upper["stability_optima"]}
     targets["our unconstrained stability optimum"] = nondimensional_targets(stability[None]["design"])
     targets["our stability optimum, c = 5 %"] = nondimensional_targets(stability[0.05]["design"])
@@ -87,12 +88,17 @@ def summary(upper: dict, lower: dict) -> dict:
         "frequencies": {"baseline": [m["frequency_per_rev"] for m in upper["frequencies"]["baseline"]],
                         "optimum": [m["frequency_per_rev"] for m in upper["frequencies"]["vibration_optimum"]],
                         "mode_types": [m["type"] for m in upper["frequencies"]["baseline"]]},
-        "box_beams": {label: {material: {key: design[key] for key in
-                                         ("width_in", "height_in", "theta_deg", "ply_counts", "group_counts",
-                                          "relative_errors", "objective", "box_mass", "nonstructural_mass")}
-                              for material, design in result["materials"].items()}
-                      for label, result in lower.items()},
+        "box_beams": _box_beam_summary(lower[OPTIMUM_TARGETS]),
+        "box_beams_by_target": {label: _box_beam_summary(result) for label, result in lower.items()},
     }
+
+
+def _box_beam_summary(result: dict) -> dict:
+    """Per material: outer width and height (m, and in), ply angles and counts, stiffness errors."""
+    keys = ("width_in", "height_in", "theta_deg", "ply_counts", "group_counts", "relative_errors", "objective",
+            "box_mass", "nonstructural_mass")
+    return {material: {"width": design["width_m"], "height": design["height_m"], **{k: design[k] for k in keys}}
+            for material, design in result["materials"].items()}
 
 
 def main(argv=None) -> dict:

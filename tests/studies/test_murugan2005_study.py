@@ -80,7 +80,10 @@ def test_box_beams_match_their_targets(study):
     """Eq. 23: every material's box beam within 7 % of each stiffness target (quick GA), the
     nonstructural mass filling the blade to m m0."""
     _, results = study
-    for label, designs in results["box_beams"].items():
+    assert set(results["box_beams"]) == {"graphite_epoxy", "boron_epoxy", "s_glass_epoxy"}
+    for key in ("width", "height", "ply_counts", "relative_errors"):
+        assert key in results["box_beams"]["graphite_epoxy"]
+    for label, designs in results["box_beams_by_target"].items():
         for material, design in designs.items():
             assert max(abs(e) for e in design["relative_errors"].values()) < 0.07, (label, material)
             assert design["nonstructural_mass"] > 0.0
