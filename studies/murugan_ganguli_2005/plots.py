@@ -87,11 +87,15 @@ def frequency_bars(upper: dict, path: Path) -> None:
 
 
 def ga_convergence(lower: dict, label: str, path: Path) -> None:
+    """Best and mean J of each generation of every material's best GA run (history rows are runs)."""
     figure, axis = plt.subplots(figsize=(7, 4))
-    for material, design in lower[label]["materials"].items():
-        axis.semilogy(design["history"]["best"], label=f"{design['material_label']}, best")
-        axis.semilogy(design["history"]["mean"], ":", label=f"{design['material_label']}, mean")
-    axis.set(xlabel="generation", ylabel="J (Eq. 23)", title=f"Genetic algorithm, best run: {label}")
+    for design in lower[label]["materials"].values():
+        run = design["best_run"]
+        line, = axis.semilogy(design["history"]["best"][run], label=f"{design['material_label']}, best")
+        axis.semilogy(design["history"]["mean"][run], ":", color=line.get_color(),
+                      label=f"{design['material_label']}, population mean")
+    axis.set(xlabel="generation", ylabel="J (Eq. 23)",
+             title=f"Genetic algorithm, best run before refinement ({label})")
     axis.legend(fontsize=8)
     figure.tight_layout()
     figure.savefig(path, dpi=120)
