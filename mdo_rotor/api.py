@@ -44,10 +44,12 @@ from .specs import (
 
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
-    "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver", "FloquetStabilityComp", "FlightCondition", "GRGDriver",
-    "IsotropicMaterial", "LaminateGADriver", "Objective", "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp",
-    "RotorPerformanceGroup", "RotorSpec", "SAODriver", "SMTSurrogate", "StrainANN", "StrainANNComp", "SpanwiseDistribution", "TabulatedAirfoil", "TrimmedRotorGroup",
-    "TrimmedVehicleGroup", "TwoCellBoxSection", "VehicleSpec", "central_composite_design", "expected_improvement", "fit_recorded_cases",
-    "fit_response_surface", "global_criterion", "isa", "ks_envelope", "laminate_design_problem", "load", "load_with_info", "min_sum_beta",
-    "run_global_criterion", "run_ks_cycles", "run_laminate_design", "train_strain_ann", "validate_strain_ann",
+    "central_composite_design", "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver",
+    "expected_improvement", "fit_recorded_cases", "fit_response_surface", "FlightCondition", "FloquetStabilityComp",
+    "global_criterion", "GRGDriver", "isa", "IsotropicMaterial", "ks_envelope", "laminate_design_problem",
+    "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective", "OrthotropicMaterial",
+    "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec", "run_global_criterion",
+    "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "StrainANN",
+    "StrainANNComp", "TabulatedAirfoil", "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup",
+    "TwoCellBoxSection", "validate_strain_ann", "VehicleSpec",
 ]
