@@ -4,22 +4,16 @@ response surfaces Eqs. (15)-(21) re-optimised, against Table 5, the unconstraine
 Published values: S. Murugan and R. Ganguli, J. Aircraft 42(4), 2005 (seed 002), Tables 2 and 5 and the text
 of the stability section; derived checks from the seed 002 digest, sections 5.1, 5.2 and 8."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-MODULE = Path(__file__).resolve().parents[2] / "studies" / "murugan_ganguli_2005" / "formulation_check.py"
 
 
 @pytest.fixture(scope="module")
-def check():
-    spec = importlib.util.spec_from_file_location("murugan2005_formulation_check", MODULE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def check(study_module):
+    return study_module("murugan_ganguli_2005", "formulation_check")
 
 
 @pytest.fixture(scope="module")

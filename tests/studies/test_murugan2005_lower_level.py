@@ -4,14 +4,11 @@ upper-level blade properties, against the paper's Tables 6-10 and closed forms.
 Published values: S. Murugan and R. Ganguli, J. Aircraft 42(4), 2005 (seed 002), Tables 1, 6, 7-10; derived
 checks from the seed 002 digest, sections 2.1, 3.5, 5.4 and 8."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-MODULE = Path(__file__).resolve().parents[2] / "studies" / "murugan_ganguli_2005" / "lower_level.py"
 INCH = 0.0254
 WALL = 26 * 0.005 * INCH                        # 26 plies of 0.005 in (seed 002, "0.0127 mm" is a typo for 0.127)
 DENSITY = {"graphite_epoxy": 1445.4, "boron_epoxy": 2000.0, "s_glass_epoxy": 2100.0}      # kg/m**3, Table 6
@@ -19,11 +16,8 @@ TABLE_7_TARGET = (0.0108, 0.0268, 0.00615, 1.0)                                 
 
 
 @pytest.fixture(scope="module")
-def lower():
-    spec = importlib.util.spec_from_file_location("murugan2005_lower_level", MODULE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def lower(study_module):
+    return study_module("murugan_ganguli_2005", "lower_level")
 
 
 @pytest.fixture(scope="module")

@@ -1,23 +1,17 @@
 """The optimal-trim study (studies/schank2008_optimal_trim) on a coarser rotor model: the thesis'
 hover trends (Schank 2008, Tables 3 and 5) with every accepted iterate trimmed."""
 
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from mdo_rotor.specs import load
 
-STUDY = Path(__file__).resolve().parents[2] / "studies" / "schank2008_optimal_trim" / "run.py"
 
 
 @pytest.fixture(scope="module")
-def study():
-    spec = importlib.util.spec_from_file_location("schank2008_optimal_trim", STUDY)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def study(study_module):
+    return study_module("schank2008_optimal_trim", "run")
 
 
 def test_hover_first_line_search_lowers_power_by_slowing_the_rotor(study):
