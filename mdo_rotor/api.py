@@ -8,6 +8,7 @@ from .components.surrogates.response_surface_comp import ResponseSurfaceComp
 from .components.surrogates.smt_adapter import SMTSurrogate
 from .components.surrogates.strain_ann import StrainANN, train_strain_ann, validate_strain_ann
 from .components.surrogates.strain_ann_comp import StrainANNComp
+from .components.trim.load_index_comp import HubLoadIndexComp
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
 from .models.trimmed_vehicle import TrimmedVehicleGroup
@@ -46,10 +47,10 @@ __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
     "central_composite_design", "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver",
     "expected_improvement", "fit_recorded_cases", "fit_response_surface", "FlightCondition", "FloquetStabilityComp",
-    "global_criterion", "GRGDriver", "isa", "IsotropicMaterial", "ks_envelope", "laminate_design_problem",
-    "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective", "OrthotropicMaterial",
-    "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec", "run_global_criterion",
-    "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "StrainANN",
-    "StrainANNComp", "TabulatedAirfoil", "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup",
-    "TwoCellBoxSection", "validate_strain_ann", "VehicleSpec",
+    "global_criterion", "GRGDriver", "HubLoadIndexComp", "isa", "IsotropicMaterial", "ks_envelope",
+    "laminate_design_problem", "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective",
+    "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec",
+    "run_global_criterion", "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate",
+    "SpanwiseDistribution", "StrainANN", "StrainANNComp", "TabulatedAirfoil", "train_strain_ann",
+    "TrimmedRotorGroup", "TrimmedVehicleGroup", "TwoCellBoxSection", "validate_strain_ann", "VehicleSpec",
 ]

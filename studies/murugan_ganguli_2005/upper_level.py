@@ -69,6 +69,7 @@ from mdo_rotor.components.surrogates.recorded_cases import fit_recorded_cases
 from mdo_rotor.components.surrogates.response_surface import QuadraticResponseSurface
 from mdo_rotor.components.surrogates.response_surface_comp import ResponseSurfaceComp
 from mdo_rotor.components.surrogates.smt_adapter import single_threaded_blas
+from mdo_rotor.components.trim.load_index_comp import HubLoadIndexComp, load_index
 from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
 from mdo_rotor.optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from mdo_rotor.specs import load
@@ -218,91 +219,6 @@ def load_reference() -> tuple:
     return force, force * rotor.radius
 
 
-def load_index(cos, sin, harmonic: int, force_reference: float, moment_reference: float):
-    """``|F^np|/F_ref + |M^np|/M_ref`` of the n/rev harmonic (Eqs. 7-9) and its gradients.
-
-    Parameters
-    ----------
-    cos, sin : array, shape (H + 1, 6)
-        Harmonic coefficients 0..H of ``[Fx, Fy, Fz, Mx, My, Mz]`` (N, N*m).
-    harmonic : int
-        ``n``, at most ``H``.
-    force_reference, moment_reference : float
-        N and N*m.
-
-    Returns
-    -------
-    value : float
-    d_cos, d_sin : ndarray, shape (6,)
-        Derivatives with respect to row ``n`` of ``cos`` and ``sin`` (zero where a norm is zero).
-    """
-    cos, sin = np.asarray(cos), np.asarray(sin)
-    if cos.ndim != 2 or cos.shape[1] != 6 or sin.shape != cos.shape:
-        raise ValueError(f"cos and sin must both be (harmonics, 6), got {cos.shape} and {sin.shape}")
-    if not 0 < harmonic < cos.shape[0]:
-        raise ValueError(f"harmonic {harmonic} is not among the 1..{cos.shape[0] - 1}/rev coefficients given")
-    dtype = np.result_type(cos, sin, float)          # complex under complex step
-    value, d_cos, d_sin = 0.0, np.zeros(6, dtype=dtype), np.zeros(6, dtype=dtype)
-    for part, reference in ((slice(0, 3), force_reference), (slice(3, 6), moment_reference)):
-        a, b = cos[harmonic, part], sin[harmonic, part]
-        norm = np.sqrt(np.sum(a * a + b * b))
-        value = value + norm / reference
-        if norm.real > 0.0:
-            d_cos[part], d_sin[part] = a / (norm * reference), b / (norm * reference)
-    return value, d_cos, d_sin
-
-
-class HubLoadIndexComp(om.ExplicitComponent):
-    """Vibration index J_v (Eq. 7, fixed-frame hub loads at ``vibration_harmonic``/rev) and the
-    blade-root dynamic-load indices J_dn (Eqs. 8-9, rotating frame, ``n`` in ``root_harmonics``)
-    from the load harmonics of ``RotorLoadsComp`` (module docstring). Analytic partials."""
-
-    def initialize(self):
-        self.options.declare("max_harmonic", types=int, lower=1, desc="highest harmonic of the inputs (2 N_b)")
-        self.options.declare("vibration_harmonic", types=int, default=VIBRATION_HARMONIC, lower=1,
-                             desc="n/rev of the hub loads in J_v")
-        self.options.declare("root_harmonics", types=tuple, default=ROOT_HARMONICS,
-                             desc="n/rev of the root loads, one output J_d<n> each")
-        self.options.declare("force_reference", types=float, desc="m0 Omega^2 R^2 (N)")
-        self.options.declare("moment_reference", types=float, desc="m0 Omega^2 R^3 (N*m)")
-
-    def setup(self):
-        h = self.options["max_harmonic"]
-        harmonics = (self.options["vibration_harmonic"],) + tuple(self.options["root_harmonics"])
-        if any(not isinstance(n, int) or not 0 < n <= h for n in harmonics):
-            raise ValueError(f"{self.msginfo}: harmonics {harmonics} must be integers in 1..{h}")
-        for frame in ("hub", "root"):
-            for part in ("cos", "sin"):
-                self.add_input(f"{frame}_loads_{part}", val=np.zeros((h + 1, 6)),
-                               desc=f"{frame} load harmonic {part} coefficients 0..{h}/rev (N, N*m)")
-        self.add_output("J_v", val=0.0, desc="4/rev hub-load vibration index, Eq. 7")
-        for n in self.options["root_harmonics"]:
-            self.add_output(f"J_d{n}", val=0.0, desc=f"{n}/rev blade-root load index, Eqs. 8-9")
-
-    def _indices(self):
-        yield "J_v", "hub", self.options["vibration_harmonic"]
-        for n in self.options["root_harmonics"]:
-            yield f"J_d{n}", "root", n
-
-    def setup_partials(self):
-        for out, frame, n in self._indices():
-            cols = 6 * n + np.arange(6)
-            for part in ("cos", "sin"):
-                self.declare_partials(out, f"{frame}_loads_{part}", rows=np.zeros(6, dtype=int), cols=cols)
-
-    def compute(self, inputs, outputs):
-        refs = self.options["force_reference"], self.options["moment_reference"]
-        for out, frame, n in self._indices():
-            outputs[out] = load_index(inputs[f"{frame}_loads_cos"], inputs[f"{frame}_loads_sin"], n, *refs)[0]
-
-    def compute_partials(self, inputs, partials):
-        refs = self.options["force_reference"], self.options["moment_reference"]
-        for out, frame, n in self._indices():
-            _, d_cos, d_sin = load_index(inputs[f"{frame}_loads_cos"], inputs[f"{frame}_loads_sin"], n, *refs)
-            partials[out, f"{frame}_loads_cos"] = d_cos
-            partials[out, f"{frame}_loads_sin"] = d_sin
-
-
 # -- the analysis -----------------------------------------------------------------------------
 
 def discretisation(quick: bool = False) -> dict:
@@ -325,7 +241,8 @@ def _build_problem(quick: bool, name: str) -> om.Problem:
     model.add_subsystem("rotor", group, promotes=["*"])
     force, moment = load_reference()
     model.add_subsystem("indices", HubLoadIndexComp(max_harmonic=2 * rotor.num_blades, force_reference=force,
-                                                    moment_reference=moment), promotes=["*"])
+                                                    moment_reference=moment, vibration_harmonic=VIBRATION_HARMONIC,
+                                                    root_harmonics=ROOT_HARMONICS), promotes=["*"])
     # Eq. 4 for the first lag mode: BladeModesComp orders the basis flap, lag, torsion
     first_lag = MODE_COUNTS["flap"]
     model.add_subsystem("lag_damping", om.ExecComp("lag_damping_percent = -100.0 * real_part / frequency",
