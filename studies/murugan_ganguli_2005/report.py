@@ -9,7 +9,6 @@ import plots
 import upper_level
 
 PAPER_VIBRATION_REDUCTION = 15.0            # percent, text and Table 4 mean
-PAPER_UNCONSTRAINED = {"lag_damping_percent": 125.0, "J_v": 59.0, "J_d1": 275.0}
 PAPER_HUB_LOAD_CHANGES = {"Fz": -23.0, "Mx": -23.0, "My": -26.0, "Mz": -50.0}     # Figs. 2-3
 TABLE_4 = {"EI_flap_nd": (-15.89, -10.5), "EI_lag_nd": (-14.50, -15.3), "GJ_nd": (-15.7, -14.8),
            "mass_nd": (-18.09, -13.8)}                                            # +3 %, -3 %
