@@ -320,8 +320,9 @@ def test_global_criterion_with_given_ideals_skips_the_pre_runs():
 # -- derivatives ------------------------------------------------------------------------------------
 
 def test_formulation_partials_and_totals():
-    """Complex-step checks of the three formulation components at a non-degenerate point (stage
-    weights, F_k0, g_max, ideals set to arbitrary values), and of the K-S formulation's totals."""
+    """Complex-step checks of the three formulation components (the _FormulationComp subclasses) at
+    a non-degenerate point (stage weights, F_k0, g_max, ideals set to arbitrary values), and of the
+    K-S formulation's totals."""
     problem = analytic_problem(0.37, 0.81)
     envelope = ks_envelope(problem, ["f1", Objective("f2_negated", maximize=True)], CONSTRAINTS, rho=30.0)
     criterion_formulation = global_criterion(problem, ["f1", "f2"], name="gc")
