@@ -90,6 +90,28 @@ def check_discretization(args) -> None:
         raise DefinitionError("command line", "--speed", f"must be a non-negative speed in m/s, got {args.speed}")
 
 
+def discretization(args) -> dict:
+    """The trimmed groups' model options from the command line."""
+    return {"inflow": args.inflow, "num_modes": args.modes, "num_azimuth": args.azimuth, "num_radial": args.radial,
+            "num_elements": args.elements, "tip_loss_factor": 1.0 if args.no_tip_loss else 0.97}
+
+
+def _set_up(make_group, source, args, state):
+    """``(problem, group)``: the group ``make_group()`` set up (a ValueError becomes a
+    DefinitionError of ``source``) with the flight speed and the flight state set."""
+    problem = om.Problem(reports=False)
+    try:
+        group = make_group()
+        problem.model.add_subsystem("rotor", group, promotes=["*"])
+        problem.setup()
+    except ValueError as problem_found:
+        raise DefinitionError(source, "", str(problem_found)) from None
+    problem.set_val("flight_speed", args.speed)
+    for name in ("rotor_speed", "density", "speed_of_sound"):
+        problem.set_val(name, state[name])
+    return problem, group
+
+
 def setup_rotor_trim(args, rotor, **options):
     """Problem of the wind-tunnel trim from the command-line options (``options`` go to the
     :class:`TrimmedRotorGroup`): ``(problem, group, rotor, flight state, trim pairs)``, set up
@@ -105,20 +127,9 @@ def setup_rotor_trim(args, rotor, **options):
         raise DefinitionError("command line", "--shaft-angle", f"{args.shaft_angle} deg is beyond +-90 deg")
     state = flight_state(args, rotor)
     pairs = trim_pairs(rotor, args)
-    problem = om.Problem(reports=False)
-    try:
-        group = TrimmedRotorGroup(rotor=rotor, trim=pairs, inflow=args.inflow, num_modes=args.modes,
-                                  num_azimuth=args.azimuth, num_radial=args.radial, num_elements=args.elements,
-                                  tip_loss_factor=1.0 if args.no_tip_loss else 0.97, **options)
-        problem.model.add_subsystem("rotor", group, promotes=["*"])
-        problem.setup()
-    except ValueError as problem_found:
-        raise DefinitionError(source, "", str(problem_found)) from None
-    problem.set_val("flight_speed", args.speed)
+    problem, group = _set_up(lambda: TrimmedRotorGroup(rotor=rotor, trim=pairs, **discretization(args), **options),
+                             source, args, state)
     problem.set_val("shaft_angle", np.radians(args.shaft_angle))
-    problem.set_val("rotor_speed", state["rotor_speed"])
-    problem.set_val("density", state["density"])
-    problem.set_val("speed_of_sound", state["speed_of_sound"])
     if args.collective is not None:
         problem.set_val("collective", np.radians(args.collective))
     elif args.thrust is not None:
@@ -143,20 +154,9 @@ def setup_vehicle_trim(args, vehicle, **options):
     check_discretization(args)
     rotor = vehicle.main_rotor
     state = flight_state(args, rotor)
-    problem = om.Problem(reports=False)
-    try:
-        group = TrimmedVehicleGroup(vehicle=vehicle, inflow=args.inflow, num_modes=args.modes, num_azimuth=args.azimuth,
-                                    num_radial=args.radial, num_elements=args.elements,
-                                    tip_loss_factor=1.0 if args.no_tip_loss else 0.97, **options)
-        problem.model.add_subsystem("rotor", group, promotes=["*"])
-        problem.setup()
-    except ValueError as problem_found:
-        raise DefinitionError(source, "", str(problem_found)) from None
-    problem.set_val("flight_speed", args.speed)
+    problem, group = _set_up(lambda: TrimmedVehicleGroup(vehicle=vehicle, **discretization(args), **options),
+                             source, args, state)
     problem.set_val("climb_angle", np.radians(args.climb_angle))
-    problem.set_val("rotor_speed", state["rotor_speed"])
-    problem.set_val("density", state["density"])
-    problem.set_val("speed_of_sound", state["speed_of_sound"])
     if fixed_collective:
         problem.set_val("collective", np.radians(args.collective))
     pairs = {name: equation for name, equation in group.vehicle_trim.items()}

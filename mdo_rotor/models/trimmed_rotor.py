@@ -291,15 +291,22 @@ class TrimmedRotorGroup(om.Group):
         for control in ("collective", "cyclic_cos", "cyclic_sin"):
             if control in trim:
                 outputs[control] = guess[control]
-        if self.options["inflow"] != "prescribed":
-            outputs["inflow_0"] = guess["inflow_0"]
-            outputs["inflow_sin"] = 0.0
-            outputs["inflow_cos"] = 0.0
-        if self.num_modes:
-            outputs["modal_coordinates"] = 0.0
-            if self.options["unsteady"]:
-                outputs["lag_state_1"] = 0.0
-                outputs["lag_state_2"] = 0.0
+        reset_response_states(self, outputs, None if self.options["inflow"] == "prescribed" else guess["inflow_0"])
+
+
+def reset_response_states(group, outputs, inflow_0) -> None:
+    """The guess of the response states of a trimmed group (``num_modes``, option ``unsteady``):
+    uniform inflow ``inflow_0`` (None: prescribed inflow, left alone), the blade undeflected, the
+    aerodynamic lag states at rest."""
+    if inflow_0 is not None:
+        outputs["inflow_0"] = inflow_0
+        outputs["inflow_sin"] = 0.0
+        outputs["inflow_cos"] = 0.0
+    if group.num_modes:
+        outputs["modal_coordinates"] = 0.0
+        if group.options["unsteady"]:
+            outputs["lag_state_1"] = 0.0
+            outputs["lag_state_2"] = 0.0
 
 
 class _CoupledTrim(om.Group):

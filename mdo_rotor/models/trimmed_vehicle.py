@@ -12,7 +12,7 @@ from ..components.trim.vehicle_trim_comps import (ROTOR_CONTROLS, VEHICLE_VARIAB
                                                   vehicle_trim)
 from ..specs import VehicleSpec
 from ..specs.rotor import airfoil_lift_slope
-from .trimmed_rotor import TrimmedRotorGroup, profile_drag_coefficient
+from .trimmed_rotor import TrimmedRotorGroup, profile_drag_coefficient, reset_response_states
 
 
 class TrimmedVehicleGroup(TrimmedRotorGroup):
@@ -153,11 +153,4 @@ class TrimmedVehicleGroup(TrimmedRotorGroup):
         for name, value in guess.items():
             if name in trim and self.options["trim_by"] == "newton":
                 outputs[name] = value
-        outputs["inflow_0"] = inflow
-        outputs["inflow_sin"] = 0.0
-        outputs["inflow_cos"] = 0.0
-        if self.num_modes:
-            outputs["modal_coordinates"] = 0.0
-            if self.options["unsteady"]:
-                outputs["lag_state_1"] = 0.0
-                outputs["lag_state_2"] = 0.0
+        reset_response_states(self, outputs, inflow)
