@@ -27,7 +27,6 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
 from mdo_rotor.optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
 from mdo_rotor.specs import load
 
@@ -98,13 +97,9 @@ def run_case(vehicle, label, independents, start, formulation="grg", ct_sigma_li
 def hover_limit_at(vehicle, rotor_speed, quick):
     """(CT/sigma)_0 that puts the hover blade-loading limit at ``rotor_speed`` (the thesis used two
     unstated values; the boundary of its Table 5 is at 34.90 rad/s)."""
-    problem = om.Problem(reports=False)
-    problem.model.add_subsystem("v", TrimmedVehicleGroup(vehicle=vehicle, **model_options(quick)), promotes=["*"])
-    problem.setup()
-    problem.set_val("flight_speed", 0.0)
-    problem.set_val("rotor_speed", rotor_speed)
-    problem.run_model()
-    return float(problem.get_val("CT_sigma")[0])
+    trimmed = native_trim(vehicle, {"flight_speed": 0.0, "rotor_speed": rotor_speed}, outputs=("CT_sigma",),
+                          **model_options(quick))
+    return trimmed["CT_sigma"]
 
 
 def hover_power_curve(vehicle, quick, rotor_speeds=np.arange(40.2, 29.9, -0.3)):
