@@ -12,6 +12,7 @@ or an inline mapping of the same fields.
 from __future__ import annotations
 
 import re
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -38,11 +39,37 @@ PARSERS = {
 KINDS = tuple(PARSERS)
 NAME_PATTERN = re.compile(r"^[A-Za-z][A-Za-z0-9_.-]*$")
 _BUILTIN_CACHE: dict[tuple[str, str], object] = {}
+MAX_FILE_BYTES = 16 * 1024 * 1024   # far beyond any definition (the largest table is ~100 kB)
+MAX_DEPTH = 24                      # nesting of mappings and lists
+MAX_NODES = 500_000                 # values in a document, aliases counted each time they are used
+
+
+class DuplicateKey(yaml.YAMLError):
+    """A mapping repeats a key (YAML forbids it; PyYAML would keep the last silently)."""
+
+    def __init__(self, key, first: str, second: str):
+        super().__init__(f"the key '{key}' appears twice in one mapping, at {first} and again at {second}")
 
 
 class _YamlLoader(yaml.SafeLoader):
     """Safe YAML loader that reads ``1e6`` and ``2.5E-3`` as numbers (YAML 1.2), where
-    PyYAML's YAML 1.1 rules would make them strings."""
+    PyYAML's YAML 1.1 rules would make them strings, and rejects repeated keys."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue            # merged keys may be overridden by explicit ones, as YAML says
+            key = self.construct_object(key_node, deep=True)
+            mark = key_node.start_mark
+            where = f"line {mark.line + 1}, column {mark.column + 1}"
+            try:
+                if key in seen:
+                    raise DuplicateKey(key, seen[key], where)
+                seen[key] = where
+            except TypeError:       # an unhashable key: PyYAML reports it below
+                continue
+        return super().construct_mapping(node, deep)
 
 
 _YamlLoader.yaml_implicit_resolvers = {
@@ -117,7 +144,7 @@ class _Loader:
 
     # ------------------------------------------------------------------------- entry points
     def load_reference(self, reference: str, kind: str | None):
-        if _looks_like_path(reference) or Path(reference).is_file():
+        if _looks_like_path(reference) or _exists(Path(reference)):
             return self.load_file(Path(reference), reference, kind)
         kinds = find_builtin(reference, kind)
         if not kinds:
@@ -139,12 +166,21 @@ class _Loader:
         return spec
 
     def load_file(self, path: Path, shown: str, kind: str | None):
-        if not path.is_file():
-            raise DefinitionError(shown, "", "no such file")
+        problem = file_problem(path)
+        if problem:
+            raise DefinitionError(shown, "", problem)
         try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as error:
-            raise DefinitionError(shown, "", f"cannot be read ({error})") from None
+            with open(path, "rb") as stream:
+                data = stream.read(MAX_FILE_BYTES + 1)
+        except OSError as error:
+            raise DefinitionError(shown, "", f"cannot be read ({error.strerror or error})") from None
+        if len(data) > MAX_FILE_BYTES:
+            raise DefinitionError(shown, "", f"is larger than {MAX_FILE_BYTES // 2**20} MiB; not a definition file")
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as error:
+            line = data[: error.start].count(b"\n") + 1
+            raise DefinitionError(shown, "", f"is not UTF-8 text (byte {data[error.start]:#04x} at line {line})") from None
         return self._parse_text(text, shown, path.resolve().parent, kind, identity=str(path.resolve()))
 
     # ------------------------------------------------------------------------- parsing
@@ -156,11 +192,15 @@ class _Loader:
             raise DefinitionError(source, "", f"references itself through {chain}")
         try:
             document = yaml.load(text, Loader=_YamlLoader)  # noqa: S506 (a SafeLoader)
+        except DuplicateKey as duplicate:
+            raise DefinitionError(source, "", str(duplicate)) from None
         except yaml.YAMLError as error:
-            mark = getattr(error, "problem_mark", None)
-            where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            problem = getattr(error, "problem", None) or str(error)
-            raise DefinitionError(source, "", f"not valid YAML{where}: {problem}") from None
+            raise DefinitionError(source, "", f"not valid YAML{_yaml_problem(error, text)}") from None
+        except RecursionError:
+            raise DefinitionError(source, "", f"is nested too deeply (more than {MAX_DEPTH} levels) to be a definition") from None
+        depth_problem = _structure_problem(document)
+        if depth_problem:
+            raise DefinitionError(source, "", depth_problem)
         if document is None:
             raise DefinitionError(source, "", "the file is empty")
         context = LoadContext(source, directory, self._resolve)
@@ -190,8 +230,9 @@ class _Loader:
             if _looks_like_path(raw):
                 base = fields.context.directory or Path.cwd()
                 path = Path(raw) if Path(raw).is_absolute() else base / raw
-                if not path.is_file():
-                    raise fields.error(key, f"no {kind} file '{raw}'")
+                problem = file_problem(path)
+                if problem:
+                    raise fields.error(key, f"the {kind} file '{raw}' " + problem.replace("no such file", "does not exist"))
                 spec = self.load_file(path, raw, None)
                 if spec.kind != kind:
                     raise fields.error(key, f"'{raw}' defines {_with_article(spec.kind)}, not {_with_article(kind)}")
@@ -216,6 +257,66 @@ class _Loader:
             return PARSERS[kind](inline, name)
         raise fields.error(key, f"expected the name of a built-in {kind}, a file path, or an inline "
                            f"mapping of {kind} fields; got {raw!r}")
+
+
+def file_problem(path: Path) -> str:
+    """Why ``path`` cannot be read as a definition file ("no such file", "is a directory", ...),
+    or "" if it is a readable regular file."""
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return "no such file"
+    except NotADirectoryError:
+        return "no such file (a part of the path is not a folder)"
+    except OSError as error:
+        return f"cannot be read ({error.strerror or error})"
+    if stat.S_ISDIR(mode):
+        return "is a directory, not a definition file"
+    if not stat.S_ISREG(mode):
+        return "is not a regular file (a device, pipe or socket), not a definition file"
+    return ""
+
+
+def _exists(path: Path) -> bool:
+    try:
+        path.stat()
+    except (OSError, ValueError):
+        return False
+    return True
+
+
+def _yaml_problem(error: yaml.YAMLError, text: str) -> str:
+    """One line: where the YAML error is and what it is."""
+    mark = getattr(error, "problem_mark", None)
+    if mark is not None:
+        where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = getattr(error, "problem", None) or "syntax error"
+    elif isinstance(error, yaml.reader.ReaderError):
+        before = text[: error.position]
+        where = f" at line {before.count(chr(10)) + 1}, column {len(before) - before.rfind(chr(10))}"
+        problem = (f"the character #x{error.character:04x} is not allowed (binary data or a NUL byte)"
+                   if isinstance(error.character, int) else str(error.reason))
+    else:
+        where, problem = "", str(error)
+    return where + ": " + " ".join(problem.split())
+
+
+def _structure_problem(document) -> str:
+    """Too deep or too large a document ("" if fine); walked without recursion, so that shared
+    aliases count at every use."""
+    stack, nodes = [(document, 1)], 0
+    while stack:
+        node, depth = stack.pop()
+        nodes += 1
+        if depth > MAX_DEPTH:
+            return f"mappings and lists are nested more than {MAX_DEPTH} deep; not a definition"
+        if nodes > MAX_NODES:
+            return f"holds more than {MAX_NODES} values (aliases counted at each use); not a definition"
+        if isinstance(node, dict):
+            stack.extend((value, depth + 1) for value in node.values())
+        elif isinstance(node, list):
+            stack.extend((value, depth + 1) for value in node)
+    return ""
 
 
 def _read_info(fields: Fields, kind: str, name: str) -> DefinitionInfo:

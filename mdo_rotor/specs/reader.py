@@ -95,8 +95,16 @@ class Fields:
         if key in self._data and self._data[key] is not None:
             return False
         if default is MISSING:
-            raise self.error(key, "missing required field")
+            raise self.error(key, "missing required field" + self._typo_of(key))
         return True
+
+    def _typo_of(self, key: str) -> str:
+        """"; unknown field 'raduis' (did you mean 'radius'?)" when an unread field of this
+        mapping looks like a misspelling of the missing ``key``; else ""."""
+        unread = [str(k) for k in self._data
+                  if k not in self._used and k not in self._known and abs(len(str(k)) - len(key)) <= 2]
+        close = difflib.get_close_matches(key, unread, n=1, cutoff=0.78)
+        return f"; unknown field '{close[0]}' (did you mean '{key}'?)" if close else ""
 
     def require_one_of(self, *keys: str) -> str:
         """Exactly one of ``keys`` must be present; returns it."""

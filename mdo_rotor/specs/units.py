@@ -6,7 +6,9 @@ A quantity may be written three ways; plain numbers are SI (angles in radians):
 - ``"4.685 ft"`` (a number, a space, a unit expression),
 - ``{value: 4.685, units: ft}``.
 
-Unit expressions are OpenMDAO's (``ft``, ``lbf``, ``slug/ft**3``, ``rpm``, ``deg``, ``N*m**2``).
+Unit expressions are OpenMDAO's (``ft``, ``lbf``, ``slug/ft**3``, ``rpm``, ``deg``, ``N*m**2``),
+written in the grammar of :mod:`.unit_expressions` (names, numbers, ``*``, ``/``, ``**`` and
+parentheses), which is checked before OpenMDAO reads the text.
 A few spellings common in rotorcraft work are accepted as aliases: ``kt``/``knot``/``knots`` for
 knots (OpenMDAO's ``kn``; its own ``kt`` is a kilotonne) and ``in`` for inches.
 """
@@ -18,6 +20,8 @@ import re
 
 import numpy as np
 from openmdao.utils import units as om_units
+
+from .unit_expressions import UnitSyntaxError, UnknownUnitName, check_unit_expression
 
 UNIT_ALIASES = {"kt": "kn", "kts": "kn", "knot": "kn", "knots": "kn", "in": "inch", "sec": "s"}
 
@@ -86,25 +90,39 @@ def conversion_to(units_given: str | None, units_target: str | None) -> tuple[fl
     if units_given is None:
         return 1.0, 0.0
     expression = normalize_unit_expression(units_given)
-    if not om_units.valid_units(expression):
-        suggestion = _suggest_units(expression)
-        raise UnitProblem(f"unknown units '{units_given}'" + (f" ({suggestion})" if suggestion else ""))
-    if not om_units.is_compatible(expression, units_target):
+    try:
+        check_unit_expression(expression)
+    except UnknownUnitName as unknown:
+        suggestion = _suggest_units(unknown.name)
+        detail = suggestion if expression.strip() == unknown.name else f"{unknown}" + (
+            f", {suggestion}" if suggestion else "")
+        raise UnitProblem(f"unknown units '{units_given}'" + (f" ({detail})" if detail else "")) from None
+    except UnitSyntaxError as malformed:
+        raise UnitProblem(f"invalid unit expression '{units_given}': {malformed}") from None
+    try:
+        compatible = om_units.is_compatible(expression, units_target)
+        scale, offset = om_units.unit_conversion(expression, units_target) if compatible else (1.0, 0.0)
+    except Exception as failure:  # noqa: BLE001 - OpenMDAO evaluates the text; any failure is bad input
+        raise UnitProblem(f"invalid unit expression '{units_given}' ({type(failure).__name__})") from None
+    if not compatible:
         raise UnitProblem(
             f"units '{units_given}' are not compatible with {describe_units(units_target)}"
         )
-    scale, offset = om_units.unit_conversion(expression, units_target)
+    if not (math.isfinite(scale) and scale > 0.0 and math.isfinite(offset)):
+        raise UnitProblem(f"units '{units_given}' give the conversion factor {scale:g}")
     return float(scale), float(offset)
 
 
-def _suggest_units(expression: str) -> str:
+def _suggest_units(name: str) -> str:
+    """OpenMDAO's guesses for an unknown unit name, as "did you mean one of [...]?"."""
     try:
-        om_units.convert_units(1.0, expression, "m")
-    except (ValueError, KeyError, TypeError) as error:
+        om_units.convert_units(1.0, name, "m")
+    except Exception as error:  # noqa: BLE001 - only the message is wanted
         text = str(error)
         marker = "Perhaps you meant one of the following units?:"
-        if marker in text:
-            return "did you mean one of " + text.split(marker, 1)[1].strip() + "?"
+        guesses = text.split(marker, 1)[1].strip() if marker in text else "[]"
+        if guesses != "[]":
+            return f"did you mean one of {guesses}?"
     return ""
 
 

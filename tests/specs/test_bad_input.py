@@ -203,3 +203,85 @@ def test_lock_number_check(write_yaml):
     rotor = load_text(write_yaml, ROTOR + f"lock_number: {gamma:.4f}\n")
     assert rotor.computed_lock_number() == pytest.approx(gamma, rel=1e-4)
     expect_error(write_yaml, ROTOR + "lock_number: 8.0\n", "lock_number", "the blade data give 4.")
+
+
+@pytest.mark.parametrize(
+    "old, new, field, reason",
+    [
+        ("radius: {value: 16.2, units: ft}", "raduis: {value: 16.2, units: ft}", "radius",
+         "missing required field; unknown field 'raduis' (did you mean 'radius'?)"),
+        ("num_blades: 4", "num_blade: 4", "num_blades",
+         "missing required field; unknown field 'num_blade' (did you mean 'num_blades'?)"),
+        ("radius: {value: 16.2, units: ft}", "radius: 16.2 ft ft", "radius", "invalid unit expression 'ft ft'"),
+        ("radius: {value: 16.2, units: ft}", 'radius: {value: 4.94, units: "m if m else m"}', "radius",
+         "invalid unit expression"),
+        ("radius: {value: 16.2, units: ft}", 'radius: {value: 4.94, units: ""}', "radius", "the unit text is empty"),
+    ],
+)
+def test_typos_and_malformed_units_name_the_field(write_yaml, old, new, field, reason):
+    expect_error(write_yaml, ROTOR.replace(old, new, 1), field, reason)
+
+
+@pytest.mark.parametrize(
+    "text, field, reason",
+    [
+        ("kind: material\nname: m\ntype: orthotropic\nE_1: 141.5 GPa\nE2: 9.8 GPa\nG12: 5.9 GPa\nnu12: 0.42\n"
+         "density: 1445\n", "E1", "missing required field; unknown field 'E_1' (did you mean 'E1'?)"),
+        ("kind: material\nname: m\ntype: isotropic\nE: 71.7 GPa GPa\nnu: 0.33\ndensity: 2800\n", "E",
+         "invalid unit expression 'GPa GPa'"),
+        ("kind: vehicle\nname: v\ngross_weight: 60000\nmain_rotor: murugan2005_rotor\ncg: {z: 1}\n"
+         "fusilage: {drag_area: 1}\n", "fuselage", "unknown field 'fusilage' (did you mean 'fuselage'?)"),
+    ],
+)
+def test_misspelt_required_fields_of_other_kinds(write_yaml, text, field, reason):
+    expect_error(write_yaml, text, field, reason)
+
+
+@pytest.mark.parametrize(
+    "text, reason",
+    [
+        ("kind: rotor\nname: x\nname: y\n",
+         "the key 'name' appears twice in one mapping, at line 2, column 1 and again at line 3, column 1"),
+        ("kind: rotor\nname: x\nhub: {type: hingeless, type: articulated}\n",
+         "the key 'type' appears twice in one mapping, at line 3, column 7 and again at line 3, column 24"),
+        ("kind: rotor\nname: a\x00b\n", "not valid YAML at line 2, column 8: the character #x0000 is not allowed"),
+        ("a: " + "[" * 3000 + "]" * 3000 + "\n", "nested too deeply"),
+        ("a: " + "[" * 30 + "]" * 30 + "\n", "nested more than 24 deep"),
+        ("a: &a [1, 2]\nb: &b [" + "*a, " * 9 + "]\nc: &c [" + "*b, " * 9 + "]\nd: &d [" + "*c, " * 9
+         + "]\ne: &e [" + "*d, " * 9 + "]\nf: &f [" + "*e, " * 9 + "]\ng: [" + "*f, " * 9 + "]\n",
+         "holds more than"),
+    ],
+)
+def test_yaml_problems_are_one_line(write_yaml, text, reason):
+    path = write_yaml(text)
+    with pytest.raises(DefinitionError) as caught:
+        load(path)
+    assert reason in caught.value.reason and "\n" not in str(caught.value)
+
+
+def test_merge_keys_may_override_without_being_duplicates(write_yaml):
+    text = ROTOR.replace("airfoil: {type: analytic, lift_slope: 5.73, cd0: 0.01}",
+                         "airfoil: {<<: {type: analytic, lift_slope: 5.0, cd0: 0.01}, lift_slope: 5.73}")
+    assert load(write_yaml(text)).airfoils[0].airfoil.lift_slope == pytest.approx(5.73)
+
+
+def test_non_files_are_named_for_what_they_are(tmp_path):
+    folder = tmp_path / "rotor.yaml"
+    folder.mkdir()
+    with pytest.raises(DefinitionError, match="is a directory"):
+        load(folder)
+    with pytest.raises(DefinitionError, match="is a directory"):
+        load(str(tmp_path))
+    with pytest.raises(DefinitionError, match="not a regular file"):
+        load("/dev/null")
+    with pytest.raises(DefinitionError, match="no such file"):
+        load(tmp_path / "absent.yaml")
+    (tmp_path / "bytes.yaml").write_bytes(b"kind: rotor\n\xff\xfe\n")
+    with pytest.raises(DefinitionError, match="is not UTF-8 text"):
+        load(tmp_path / "bytes.yaml")
+
+
+def test_a_referenced_folder_is_named_at_the_referring_field(write_yaml, tmp_path):
+    (tmp_path / "ply").mkdir()
+    text = BOX.replace("material: graphite_epoxy", "material: ./ply")
+    expect_error(write_yaml, text, "material", "the material file './ply' is a directory")

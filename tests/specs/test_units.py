@@ -69,3 +69,53 @@ def test_fraction_of_radius():
 def test_bad_quantities_explain_the_problem(raw, units, message):
     with pytest.raises(DefinitionError, match=message):
         convert(raw, units)
+
+
+@pytest.mark.parametrize(
+    "units, message",
+    [
+        ("ft ft", "'ft' and 'ft' must be joined by '*' or '/'"),
+        ("GPa GPa", "'GPa' and 'GPa' must be joined"),
+        ("m/0", "the factor 0 must be a positive finite number"),
+        ("m+m", "'+' has no place after 'm'"),
+        ("m[0]", "the character '[' has no place"),
+        ("m**m", "the exponent after '**' must be a whole number"),
+        ("m**0.5", "the exponent after '**' must be a whole number"),
+        ("m**99", "beyond +-12"),
+        ("", "the unit text is empty"),
+        ("   ", "the unit text is empty"),
+        ("m if m else m", "'m' and 'if' must be joined"),
+        ("(ft", "a '(' is not closed"),
+        ("ft*", "the expression ends"),
+        ("1e999*m", "positive finite number"),
+        ("(" * 12 + "m" + ")" * 12, "nested more than"),
+        ("m" * 200, "longer than"),
+        ("__import__", "unknown units '__import__'"),
+        ("lambda", "unknown units 'lambda'"),
+        ("fet*s", "'fet' is not a known unit"),
+    ],
+)
+def test_malformed_unit_expressions_are_definition_errors(units, message):
+    """The unit grammar (specs/unit_expressions.py) rejects text before OpenMDAO evaluates it."""
+    with pytest.raises(DefinitionError) as caught:
+        convert({"value": 4.94, "units": units}, "m")
+    assert message in caught.value.reason
+    assert caught.value.reason.count("\n") == 0
+
+
+@pytest.mark.parametrize(
+    "units, expected",
+    [
+        ("m**(-1)*m**2", 1.0),                       # exponents signed and parenthesized
+        ("1000*mm", 1.0),                            # numeric factors
+        ("(ft*lbf)/((lbf))", 0.3048),                # nested parentheses
+        ("ft / s * s", 0.3048),                      # spaces between tokens
+    ],
+)
+def test_unit_grammar_accepts_what_it_documents(units, expected):
+    assert convert({"value": 1.0, "units": units}, "m") == pytest.approx(expected, rel=1e-12)
+
+
+def test_number_and_units_string_uses_the_same_grammar():
+    with pytest.raises(DefinitionError, match="'ft' and 'ft' must be joined"):
+        convert("16.2 ft ft", "m")
