@@ -6,11 +6,11 @@ status 2 and one message naming the file, the field and the reason (no traceback
 
 from __future__ import annotations
 
-import argparse
 import sys
 
 from . import __version__
 from .commands import catalog, modes, performance, section, stability, study, trim
+from .commands.options import OneLineParser
 from .specs import DefinitionError
 
 EXIT_BAD_INPUT = 2
@@ -27,8 +27,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+def build_parser() -> OneLineParser:
+    parser = OneLineParser(
         prog="mdo-rotor",
         description="Rotorcraft multidisciplinary design optimization workbench (OpenMDAO).")
     parser.add_argument("--version", action="version", version=f"mdo-rotor {__version__}")

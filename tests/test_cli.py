@@ -134,7 +134,7 @@ def test_modes_bad_input():
     result = run("modes", "graphite_epoxy")
     assert result.returncode == 2 and "no built-in rotor" in result.stderr
     result = run("modes", "murugan2005_rotor", "--rpm", "-5")
-    assert result.returncode == 2 and "must be positive" in result.stderr
+    assert result.returncode == 2 and "argument --rpm: must be non-negative" in result.stderr
 
 
 def test_hover_json_keys_and_momentum_consistency(capsys):
@@ -180,9 +180,11 @@ def test_axial_windmill_and_brake_states_have_no_efficiency(capsys):
 def test_performance_bad_input():
     result = run("hover", "murugan2005_initial_box", "--thrust", "100")
     assert result.returncode == 2 and "no built-in rotor" in result.stderr
-    result = run("hover", "kumar2010_hart2_rotor", "--collective", "-20")
-    assert result.returncode == 2 and "no thrusting blade-element-momentum solution" in result.stderr
-    assert "Traceback" not in result.stderr
+    result = run("hover", "kumar2010_hart2_rotor", "--collective", "-20", "--json")
+    assert result.returncode == 1 and "Traceback" not in result.stderr       # outside the envelope, not bad input
+    report = json.loads(result.stdout)
+    assert report["converged"] is False and "no thrusting blade-element-momentum solution" in report["message"]
+    assert report["thrust"] is None and report["power"] is None
     result = run("hover", "kumar2010_hart2_rotor", "--thrust", "100", "--density", "-1")
     assert result.returncode == 2 and "--density" in result.stderr
 
@@ -223,7 +225,7 @@ def test_trim_bad_input_and_non_convergence():
     assert result.returncode == 2 and "rotor or a vehicle, not a section" in result.stderr
     result = run("trim", "no_such_rotor", "--speed", "30", "--ct-sigma", "0.07")
     assert result.returncode == 2 and "no_such_rotor" in result.stderr and "Traceback" not in result.stderr
-    result = run("trim", "murugan2005_rotor", "--speed", "59", "--ct-sigma", "0.6", "--modes", "4", "--json")
+    result = run("trim", "murugan2005_rotor", "--speed", "59", "--ct-sigma", "0.3", "--modes", "4", "--json")
     assert result.returncode == 1 and "Traceback" not in result.stderr
     report = json.loads(result.stdout)
     assert report["converged"] is False and "failed to converge" in report["message"]
@@ -287,7 +289,7 @@ def test_stability_bad_input_and_non_convergence():
     assert result.returncode == 2 and "no degrees of freedom" in result.stderr
     result = run("stability", "murugan2005_rotor", "--speed", "59.44", "--ct-sigma", "0.07", "--shaft-angle", "-120")
     assert result.returncode == 2 and "--shaft-angle" in result.stderr
-    result = run("stability", "murugan2005_rotor", "--speed", "59", "--ct-sigma", "0.6", "--modes", "4", "--json")
+    result = run("stability", "murugan2005_rotor", "--speed", "59", "--ct-sigma", "0.3", "--modes", "4", "--json")
     assert result.returncode == 1 and "Traceback" not in result.stderr
     report = json.loads(result.stdout)
     assert report["converged"] is False and report["modes"] == []

@@ -44,8 +44,12 @@ def run_list(args) -> int:
 
 
 def run_check(args) -> int:
-    if args.all == (args.definition is not None):
-        print("error: give a FILE_OR_NAME or --all", file=sys.stderr)
+    if args.all and args.definition is not None:
+        print(f"error: command line: --all: checks every built-in; '{args.definition}' was given too "
+              "(give either FILE_OR_NAME or --all)", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if not args.all and args.definition is None:
+        print("error: command line: give a FILE_OR_NAME to check, or --all", file=sys.stderr)
         return EXIT_BAD_INPUT
     if not args.all:
         _, info = load_with_info(args.definition)

@@ -11,22 +11,28 @@ from ..atmosphere import isa
 from ..components.aerodynamics import bemt
 from ..models.rotor_performance import RotorPerformanceGroup
 from ..specs import DefinitionError, load
+from .options import COLLECTIVE, CT_SIGMA, POSITIVE, flag_error, real, rotor_speed_from, whole
 
-TRIMS = (("thrust", "--thrust", "N", "target thrust (N)"),
-         ("CT_sigma", "--ct-sigma", None, "target CT/sigma"),
-         ("CP_sigma", "--cp-sigma", None, "target CP/sigma"))
+MAX_ANNULI = 1000
+EXIT_NOT_CONVERGED = 1
+
+# (trim target, flag, units, help, argparse type in hover, in axial flight)
+TRIMS = (("thrust", "--thrust", "N", "target thrust (N)", POSITIVE, real()),
+         ("CT_sigma", "--ct-sigma", None, "target CT/sigma, in (0, 0.3]", CT_SIGMA, CT_SIGMA),
+         ("CP_sigma", "--cp-sigma", None, "target CP/sigma", POSITIVE, real()))
 
 
 def add_flight_arguments(parser) -> None:
     """Options shared by the aerodynamic verbs: rotor speed, air, loss model."""
     speed = parser.add_mutually_exclusive_group()
-    speed.add_argument("--rpm", type=float, help="rotor speed in rpm (default: the rotor's own)")
-    speed.add_argument("--rotor-speed", type=float, metavar="RAD_S", help="rotor speed in rad/s")
+    speed.add_argument("--rpm", type=POSITIVE, help="rotor speed in rpm (default: the rotor's own)")
+    speed.add_argument("--rotor-speed", type=POSITIVE, metavar="RAD_S", help="rotor speed in rad/s")
     air = parser.add_mutually_exclusive_group()
-    air.add_argument("--altitude", type=float, default=None, metavar="M", help="ISA altitude in m (default 0)")
-    air.add_argument("--density", type=float, default=None, metavar="KG_M3", help="air density in kg/m^3")
-    parser.add_argument("--speed-of-sound", type=float, default=None, metavar="M_S",
-                        help="speed of sound with --density (default: ISA sea level)")
+    air.add_argument("--altitude", type=real(), default=None, metavar="M", help="ISA altitude in m (default 0)")
+    air.add_argument("--density", type=real(0.0, 100.0, lower_open=True, units="kg/m^3"), default=None,
+                     metavar="KG_M3", help="air density in kg/m^3")
+    parser.add_argument("--speed-of-sound", type=real(0.0, 2000.0, lower_open=True, units="m/s"), default=None,
+                        metavar="M_S", help="speed of sound with --density (default: ISA sea level)")
     parser.add_argument("--no-tip-loss", action="store_true", help="leave out Prandtl's tip loss")
     parser.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
@@ -37,38 +43,43 @@ def register(verbs) -> None:
         parser = verbs.add_parser(verb, help=helptext)
         parser.add_argument("rotor", metavar="ROTOR", help="rotor YAML file or built-in name")
         if verb == "axial":
-            parser.add_argument("--speed", type=float, required=True, metavar="M_S", help="axial speed (m/s)")
+            parser.add_argument("--speed", type=real(0.0, units="m/s"), required=True, metavar="M_S",
+                                help="axial (climb) speed, m/s, below the speed of sound")
         target = parser.add_mutually_exclusive_group(required=True)
-        for _, flag, _, text in TRIMS:
-            target.add_argument(flag, type=float, help=text)
-        target.add_argument("--collective", type=float, metavar="DEG", help="collective pitch (deg)")
+        for _, flag, _, text, hover_type, axial_type in TRIMS:
+            target.add_argument(flag, type=hover_type if verb == "hover" else axial_type, help=text)
+        target.add_argument("--collective", type=COLLECTIVE, metavar="DEG", help="collective pitch (deg, within +-60)")
         add_flight_arguments(parser)
         parser.add_argument("--root-loss", action="store_true", help="add Prandtl's root loss")
         parser.add_argument("--small-angle", action="store_true", help="classical small-angle helicopter BEMT")
-        parser.add_argument("--radial", type=int, default=40, help="blade-element annuli (default 40)")
-        parser.add_argument("--solidity", type=float, default=None,
-                            help="solidity for CT/sigma and CP/sigma (default: the rotor's thrust-weighted)")
+        parser.add_argument("--radial", type=whole(2, MAX_ANNULI), default=40,
+                            help=f"blade-element annuli (default 40, from 2 to {MAX_ANNULI})")
+        parser.add_argument("--solidity", type=real(0.0, 1.0, lower_open=True), default=None,
+                            help="solidity for CT/sigma and CP/sigma, in (0, 1] (default: the rotor's "
+                                 "thrust-weighted)")
         parser.set_defaults(run=run, verb=verb)
 
 
 def flight_state(args, rotor) -> dict:
     """Rotor speed (rad/s), density and speed of sound from the shared options."""
-    if args.rpm is not None:
-        speed = args.rpm * np.pi / 30.0
-    else:
-        speed = rotor.rotor_speed if args.rotor_speed is None else args.rotor_speed
-    if not speed > 0.0:
-        raise DefinitionError("command line", "--rpm/--rotor-speed", "the rotor speed must be positive")
+    speed = rotor_speed_from(args, rotor)
+    if args.speed_of_sound is not None and args.density is None:
+        raise flag_error("--speed-of-sound", "applies with --density only (an --altitude or the default "
+                         "sea level sets it from the ISA)")
     if args.density is not None:
-        if not args.density > 0.0:
-            raise DefinitionError("command line", "--density", "must be positive")
         sound = args.speed_of_sound if args.speed_of_sound is not None else isa(0.0).speed_of_sound
         return {"rotor_speed": speed, "density": args.density, "speed_of_sound": sound}
     try:
         state = isa(args.altitude or 0.0)
     except ValueError as problem:
-        raise DefinitionError("command line", "--altitude", str(problem)) from None
+        raise flag_error("--altitude", str(problem)) from None
     return {"rotor_speed": speed, "density": state.density, "speed_of_sound": state.speed_of_sound}
+
+
+def check_flight_speed(flag: str, speed: float, state: dict) -> None:
+    """Flight (or axial) speed below the speed of sound of the air given."""
+    if speed >= state["speed_of_sound"]:
+        raise flag_error(flag, f"{speed:g} m/s is not below the speed of sound, {state['speed_of_sound']:.4g} m/s")
 
 
 def run(args) -> int:
@@ -78,7 +89,8 @@ def run(args) -> int:
                               "blade-element analysis needs the rotor's chord and airfoil")
     state = flight_state(args, rotor)
     axial_speed = getattr(args, "speed", 0.0) or 0.0
-    trim = next(((name, getattr(args, name.lower())) for name, _, _, _ in TRIMS
+    check_flight_speed("--speed", axial_speed, state)
+    trim = next(((name, getattr(args, name.lower())) for name, *_ in TRIMS
                  if getattr(args, name.lower()) is not None), (None, None))
     problem = om.Problem(reports=False)
     group = RotorPerformanceGroup(rotor=rotor, num_radial=args.radial, tip_loss=not args.no_tip_loss,
@@ -93,31 +105,41 @@ def run(args) -> int:
         problem.set_val("collective", np.radians(args.collective))
     else:
         problem.set_val(f"{trim[0]}_target", trim[1])
+    converged, message = True, ""
     try:
         problem.run_model()
     except om.AnalysisError as failure:
-        raise DefinitionError(rotor.name, trim[0] or "collective", f"no converged solution: {failure}") from None
-    report = {"rotor": rotor.name, "mode": args.verb, "collective_rad": float(problem.get_val("collective")[0]),
+        converged, message = False, str(failure)
+    # An unconverged iterate has no meaning as performance: its quantities are reported as null.
+    value = lambda name: finite_or_none(problem.get_val(name)[0]) if converged else None
+    report = {"rotor": rotor.name, "mode": args.verb, "converged": converged,
+              "collective_rad": value("collective"),
               "rotor_speed_rad_s": state["rotor_speed"], "axial_speed": axial_speed, "density": state["density"],
               "speed_of_sound": state["speed_of_sound"], "solidity": group.performance.solidity,
               "tip_loss": not args.no_tip_loss}
+    if not converged:
+        report["message"] = message
     for name in ("thrust", "torque", "power", "induced_power", "profile_power", "swirl_power", "CT", "CP",
                  "CT_sigma", "CP_sigma"):
-        report[name] = float(problem.get_val(name)[0])
+        report[name] = value(name)
     report["flow_state"] = flow_state(report["thrust"], report["power"])
     if args.verb == "hover":
-        report["figure_of_merit"] = float(problem.get_val("figure_of_merit")[0])
+        report["figure_of_merit"] = value("figure_of_merit")
     else:
         # T V / P measures a propeller only; in windmill and brake states it is not an efficiency.
-        report["propulsive_efficiency"] = (float(problem.get_val("propulsive_efficiency")[0])
+        report["propulsive_efficiency"] = (value("propulsive_efficiency")
                                            if report["flow_state"] == "thrusting" else None)
-    report["reversed_swirl_annuli"] = bemt.reversed_swirl_annuli(problem.get_val("phi"))
+    report["reversed_swirl_annuli"] = bemt.reversed_swirl_annuli(problem.get_val("phi")) if converged else None
+    status = 0 if converged else EXIT_NOT_CONVERGED
     if args.json:
         print(json.dumps(report, indent=2))
-        return 0
+        return status
     title = "hover" if args.verb == "hover" else f"axial flight at {axial_speed:.4g} m/s"
     print(f"{title}: {rotor.name} at {state['rotor_speed']:.4g} rad/s, rho = {state['density']:.4g} kg/m^3")
-    rows = [("collective", np.degrees(report["collective_rad"]), "deg"), ("thrust", report["thrust"], "N"),
+    if not converged:
+        print(f"  NOT CONVERGED: {message}")
+        return status
+    rows = [("collective", None if report["collective_rad"] is None else np.degrees(report["collective_rad"]), "deg"), ("thrust", report["thrust"], "N"),
             ("torque", report["torque"], "N*m"), ("power", report["power"], "W"),
             ("induced power", report["induced_power"], "W"), ("profile power", report["profile_power"], "W"),
             ("swirl power", report["swirl_power"], "W"),
@@ -131,12 +153,20 @@ def run(args) -> int:
     if report["flow_state"] != "thrusting":
         print(f"  the rotor is in a {report['flow_state']} state (thrust or power not positive); the BEMT "
               "formulation covers thrusting rotors")
-    return 0
+    return status
 
 
-def flow_state(thrust: float, power: float) -> str:
+def finite_or_none(value) -> float | None:
+    """A float for the JSON object, None where the (unconverged) iterate is not a finite number."""
+    value = float(np.real(value))
+    return value if np.isfinite(value) else None
+
+
+def flow_state(thrust: float | None, power: float | None) -> str | None:
     """``thrusting`` (thrust and power positive), ``windmill`` (power extracted from the flow) or
-    ``brake`` (negative thrust with power absorbed)."""
+    ``brake`` (negative thrust with power absorbed); None when either is unknown."""
+    if thrust is None or power is None:
+        return None
     if power < 0.0:
         return "windmill"
     return "thrusting" if thrust > 0.0 else "brake"

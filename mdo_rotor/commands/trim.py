@@ -11,8 +11,10 @@ import openmdao.api as om
 from ..components.trim.rotor_loads_comp import PERFORMANCE
 from ..models.trimmed_rotor import TrimmedRotorGroup
 from ..models.trimmed_vehicle import TrimmedVehicleGroup
+from ..components.dynamics.beam_fe import DOF_PER_NODE, root_condition
 from ..specs import DefinitionError, VehicleSpec, load
-from .performance import add_flight_arguments, flight_state
+from .options import COLLECTIVE, CT_SIGMA, flag_error, real, reject_given, whole
+from .performance import add_flight_arguments, check_flight_speed, flight_state
 
 LOADS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 EXIT_NOT_CONVERGED = 1
@@ -26,30 +28,43 @@ def register(verbs) -> None:
     parser.set_defaults(run=run)
 
 
+MAX_MODES = 40
+MAX_ELEMENTS = 100
+MAX_ANNULI = 100
+MAX_AZIMUTH = 360
+DEFAULT_SHAFT_ANGLE = 0.0
+DEFAULT_CLIMB_ANGLE = 0.0
+
+
 def add_trim_arguments(parser) -> None:
     """The rotor or vehicle, flight condition, trim targets and discretization (shared with
     ``mdo-rotor stability``)."""
     parser.add_argument("rotor", metavar="ROTOR_OR_VEHICLE", help="rotor or vehicle YAML file or built-in name")
-    parser.add_argument("--speed", type=float, required=True, metavar="M_S", help="flight (tunnel) speed, m/s")
-    parser.add_argument("--climb-angle", type=float, default=0.0, metavar="DEG",
+    parser.add_argument("--speed", type=real(0.0, units="m/s"), required=True, metavar="M_S",
+                        help="flight (tunnel) speed, m/s, below the speed of sound")
+    parser.add_argument("--climb-angle", type=real(-90.0, 90.0, units="deg"), default=None, metavar="DEG",
                         help="vehicle: flight-path angle, climbing (deg, default 0)")
     target = parser.add_mutually_exclusive_group()
-    target.add_argument("--thrust", type=float, metavar="N", help="target thrust (N)")
-    target.add_argument("--ct-sigma", type=float, metavar="X", help="target CT/sigma")
-    target.add_argument("--collective", type=float, metavar="DEG", help="fixed collective over the twist (deg)")
-    parser.add_argument("--shaft-angle", type=float, default=0.0, metavar="DEG",
-                        help="shaft angle, positive tilting the disk aft (deg, default 0; -90: axial flight)")
+    target.add_argument("--thrust", type=real(0.0, units="N"), metavar="N", help="rotor: target thrust (N)")
+    target.add_argument("--ct-sigma", type=CT_SIGMA, metavar="X", help="rotor: target CT/sigma, in (0, 0.3]")
+    target.add_argument("--collective", type=COLLECTIVE, metavar="DEG",
+                        help="fixed collective over the twist (deg, within +-60)")
+    parser.add_argument("--shaft-angle", type=real(-90.0, 90.0, units="deg"), default=None, metavar="DEG",
+                        help="rotor: shaft angle, positive tilting the disk aft (deg, default 0; -90: axial flight)")
     parser.add_argument("--free-rotor-speed", action="store_true",
-                        help="trim the rotor speed for zero mean shaft torque (autorotation)")
+                        help="rotor: trim the rotor speed for zero mean shaft torque (autorotation)")
     parser.add_argument("--trim-moments", action="store_true",
-                        help="trim the cyclics to zero hub roll and pitch moments instead of zero flapping")
+                        help="rotor: trim the cyclics to zero hub roll and pitch moments instead of zero flapping")
     parser.add_argument("--inflow", default="linear", choices=("uniform", "linear", "pitt_peters"),
                         help="inflow model (default: linear, Drees)")
-    parser.add_argument("--modes", type=int, default=10, metavar="K", help="elastic modes (default 10)")
-    parser.add_argument("--azimuth", type=int, default=None, metavar="N",
+    parser.add_argument("--modes", type=whole(1, MAX_MODES), default=10, metavar="K",
+                        help=f"elastic modes (default 10, at most {MAX_MODES})")
+    parser.add_argument("--azimuth", type=whole(1, MAX_AZIMUTH), default=None, metavar="N",
                         help="collocation azimuths, a multiple of the blades (default 6 per blade)")
-    parser.add_argument("--radial", type=int, default=10, metavar="N", help="aerodynamic annuli (default 10)")
-    parser.add_argument("--elements", type=int, default=10, metavar="N", help="beam elements (default 10)")
+    parser.add_argument("--radial", type=whole(2, MAX_ANNULI), default=10, metavar="N",
+                        help=f"aerodynamic annuli (default 10, from 2 to {MAX_ANNULI})")
+    parser.add_argument("--elements", type=whole(1, MAX_ELEMENTS), default=10, metavar="N",
+                        help=f"beam elements (default 10, at most {MAX_ELEMENTS})")
     add_flight_arguments(parser)
 
 
@@ -82,12 +97,19 @@ def run(args) -> int:
     return 0 if converged else EXIT_NOT_CONVERGED
 
 
-def check_discretization(args) -> None:
-    for name, value in (("--modes", args.modes), ("--radial", args.radial), ("--elements", args.elements)):
-        if value < 1:
-            raise DefinitionError("command line", name, "must be at least 1")
-    if not np.isfinite(args.speed) or args.speed < 0.0:
-        raise DefinitionError("command line", "--speed", f"must be a non-negative speed in m/s, got {args.speed}")
+def check_discretization(args, rotor) -> None:
+    """The azimuth count and the number of modes fit the rotor's blades and beam mesh."""
+    if args.azimuth is not None and args.azimuth % rotor.num_blades:
+        raise flag_error("--azimuth", f"must be a multiple of the {rotor.num_blades} blades of "
+                         f"'{rotor.name}', got {args.azimuth}")
+    if rotor.blade is not None and not rotor.blade.rigid:
+        try:
+            free = DOF_PER_NODE * (args.elements + 1) - len(root_condition(rotor.hub).fixed)
+        except ValueError:
+            return                  # a hub the beam model cannot take: the set-up names the rotor file
+        if args.modes > free:
+            raise flag_error("--modes", f"{args.modes} modes asked of a blade of {args.elements} elements, which "
+                             f"has {free} degrees of freedom; raise --elements or lower --modes")
 
 
 def discretization(args) -> dict:
@@ -119,17 +141,18 @@ def setup_rotor_trim(args, rotor, **options):
     if rotor.kind != "rotor":
         raise DefinitionError(rotor.source or rotor.name, "kind", f"takes a rotor or a vehicle, not a {rotor.kind}")
     source = rotor.source or rotor.name
+    reject_given(args, "applies to a vehicle in free flight; a rotor in a wind tunnel has a shaft angle "
+                 "(--shaft-angle)", "--climb-angle")
     if args.thrust is None and args.ct_sigma is None and args.collective is None:
-        raise DefinitionError("command line", "--thrust/--ct-sigma/--collective",
-                              "a rotor trim needs a target thrust, CT/sigma or a fixed collective")
-    check_discretization(args)
-    if not abs(args.shaft_angle) <= 90.0:
-        raise DefinitionError("command line", "--shaft-angle", f"{args.shaft_angle} deg is beyond +-90 deg")
+        raise flag_error("--thrust/--ct-sigma/--collective",
+                         "a rotor trim needs a target thrust, CT/sigma or a fixed collective")
+    check_discretization(args, rotor)
     state = flight_state(args, rotor)
+    check_flight_speed("--speed", args.speed, state)
     pairs = trim_pairs(rotor, args)
     problem, group = _set_up(lambda: TrimmedRotorGroup(rotor=rotor, trim=pairs, **discretization(args), **options),
                              source, args, state)
-    problem.set_val("shaft_angle", np.radians(args.shaft_angle))
+    problem.set_val("shaft_angle", np.radians(shaft_angle_deg(args)))
     if args.collective is not None:
         problem.set_val("collective", np.radians(args.collective))
     elif args.thrust is not None:
@@ -139,24 +162,38 @@ def setup_rotor_trim(args, rotor, **options):
     return problem, group, rotor, state, pairs
 
 
+def shaft_angle_deg(args) -> float:
+    return DEFAULT_SHAFT_ANGLE if args.shaft_angle is None else args.shaft_angle
+
+
+def climb_angle_deg(args) -> float:
+    return DEFAULT_CLIMB_ANGLE if args.climb_angle is None else args.climb_angle
+
+
 def setup_vehicle_trim(args, vehicle, **options):
     """Problem of the free-flight trim of ``vehicle`` at ``--speed`` (rotor speed given, or free
     for a gyroplane): ``(problem, group, main rotor, flight state, trim pairs)``."""
     source = vehicle.source or vehicle.name
     if args.thrust is not None or args.ct_sigma is not None:
-        raise DefinitionError("command line", "--thrust/--ct-sigma", "a vehicle trims to its weight; give no target")
+        raise flag_error("--thrust/--ct-sigma", "a vehicle trims to its weight; give no target")
+    free_speed = ("a gyroplane's rotor speed is always a trim variable" if vehicle.configuration == "gyroplane"
+                  else f"a {vehicle.configuration}'s rotor speed is set (--rpm or --rotor-speed); free rotor "
+                  "speed applies to a rotor in a wind tunnel")
+    reject_given(args, free_speed, "--free-rotor-speed")
+    reject_given(args, "applies to a rotor in a wind tunnel; a vehicle's attitude is trimmed", "--shaft-angle")
+    reject_given(args, "applies to a rotor in a wind tunnel; a vehicle's cyclics trim its moments", "--trim-moments")
     fixed_collective = vehicle.configuration in ("gyroplane", "compound")
     if fixed_collective and args.collective is None:
-        raise DefinitionError("command line", "--collective",
-                              f"a {vehicle.configuration} flies at a fixed collective; give it in deg")
+        raise flag_error("--collective", f"a {vehicle.configuration} flies at a fixed collective; give it in deg")
     if not fixed_collective and args.collective is not None:
-        raise DefinitionError("command line", "--collective", "a helicopter's collective is a trim variable")
-    check_discretization(args)
+        raise flag_error("--collective", "a helicopter's collective is a trim variable")
     rotor = vehicle.main_rotor
+    check_discretization(args, rotor)
     state = flight_state(args, rotor)
+    check_flight_speed("--speed", args.speed, state)
     problem, group = _set_up(lambda: TrimmedVehicleGroup(vehicle=vehicle, **discretization(args), **options),
                              source, args, state)
-    problem.set_val("climb_angle", np.radians(args.climb_angle))
+    problem.set_val("climb_angle", np.radians(climb_angle_deg(args)))
     if fixed_collective:
         problem.set_val("collective", np.radians(args.collective))
     pairs = {name: equation for name, equation in group.vehicle_trim.items()}
@@ -204,7 +241,7 @@ def vehicle_report(problem, vehicle, args) -> dict:
     report["vehicle"] = {key: float(problem.get_val(name)[0]) for key, name in details.items()}
     if vehicle.wing is not None:
         report["vehicle"]["wing_CLmax"] = vehicle.wing.CLmax
-    report["climb_angle"] = np.radians(args.climb_angle)
+    report["climb_angle"] = np.radians(climb_angle_deg(args))
     return report
 
 

@@ -132,7 +132,7 @@ def _parse_analytic(fields: Fields, name: str, provenance: str, thickness) -> An
         name=name,
         lift_slope=fields.quantity("lift_slope", "1/rad", positive=True, upper=4.0 * np.pi,
                                    hint="; the lift slope is per radian (2*pi = 6.28 for a thin airfoil)"),
-        cd0=fields.number("cd0", positive=True, upper=0.5),
+        cd0=fields.number("cd0", nonnegative=True, upper=0.5),   # 0: the ideal inviscid section
         zero_lift_angle=fields.quantity("zero_lift_angle", "rad", 0.0, lower=-np.radians(15.0),
                                         upper=np.radians(15.0), hint=ANGLE_HINT),
         cd1=fields.quantity("cd1", "1/rad", 0.0),

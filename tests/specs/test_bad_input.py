@@ -285,3 +285,9 @@ def test_a_referenced_folder_is_named_at_the_referring_field(write_yaml, tmp_pat
     (tmp_path / "ply").mkdir()
     text = BOX.replace("material: graphite_epoxy", "material: ./ply")
     expect_error(write_yaml, text, "material", "the material file './ply' is a directory")
+
+
+def test_the_ideal_inviscid_section_has_zero_drag_and_negative_drag_is_refused(write_yaml):
+    text = ROTOR.replace("cd0: 0.01", "cd0: 0")
+    assert load(write_yaml(text)).airfoils[0].airfoil.cd0 == 0.0
+    expect_error(write_yaml, ROTOR.replace("cd0: 0.01", "cd0: -0.001"), "airfoil.cd0", "must not be negative")

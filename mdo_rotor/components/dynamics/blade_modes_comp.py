@@ -56,6 +56,10 @@ class BladeModesComp(om.ExplicitComponent):
         self.condition = beam_fe.root_condition(rotor.hub, self.options["family"])
         counts = self.options["mode_counts"]
         self.num_modes = sum(counts.values()) if counts else self.options["num_modes"]
+        free = DOF_PER_NODE * (n + 1) - len(self.condition.fixed)
+        if self.num_modes > free:
+            raise ValueError(f"{self.num_modes} modes asked of a blade of {n} elements, which has {free} "
+                             "degrees of freedom; raise the number of elements or ask fewer modes")
         self.num_dof = DOF_PER_NODE * (n + 1)
         for name in PROPERTY_NAMES:
             units, desc = PROPERTY_UNITS[name]

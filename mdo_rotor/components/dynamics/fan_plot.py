@@ -7,6 +7,7 @@ import numpy as np
 from .modes import MODE_TYPES, rigid_blade_frequencies, rotor_modes
 
 COLORS = {"flap": "tab:blue", "lag": "tab:red", "torsion": "tab:green"}
+PLOT_FORMATS = {"png": "PNG image", "pdf": "PDF document", "svg": "SVG drawing"}
 
 
 def fan_data(rotor, speeds, num_modes: int = 6, num_elements: int = 20, collective: float = 0.0):
@@ -33,7 +34,7 @@ def fan_data(rotor, speeds, num_modes: int = 6, num_elements: int = 20, collecti
 
 def plot_fan(rotor, path, speed_range=(0.0, 1.2), num_modes: int = 6, num_elements: int = 20,
              collective: float = 0.0, points: int = 25):
-    """Write the fan plot of ``rotor`` as a PNG: frequency against rotor speed from
+    """Write the fan plot of ``rotor`` (PNG, PDF or SVG by the suffix of ``path``): frequency against rotor speed from
     ``speed_range[0]`` to ``speed_range[1]`` times the nominal rotor speed, modes coloured by
     their dominant motion, per-rev lines 1..N, the nominal speed marked."""
     import matplotlib
@@ -42,7 +43,7 @@ def plot_fan(rotor, path, speed_range=(0.0, 1.2), num_modes: int = 6, num_elemen
     import matplotlib.pyplot as plt
 
     nominal = rotor.rotor_speed
-    speeds = np.linspace(max(speed_range[0], 0.02) * nominal, speed_range[1] * nominal, points)
+    speeds = np.linspace(speed_range[0] * nominal, speed_range[1] * nominal, points)
     frequencies, types = fan_data(rotor, speeds, num_modes, num_elements, collective)
     rpm = speeds * 60.0 / (2.0 * np.pi)
     figure, axes = plt.subplots(figsize=(7.0, 5.5))

@@ -113,7 +113,8 @@ def rotor_modes(rotor, rotor_speed: float | None = None, num_elements: int = 20,
 def rigid_blade_frequencies(rotor, rotor_speed: float | None = None) -> dict:
     """Flap and lag frequencies (rad/s) of a rigid blade about hinges at the structural root e.
 
-    nu_flap^2 = 1 + e S/I + K_flap/(I Omega^2) and nu_lag^2 = e S/I + K_lag/(I Omega^2), with the
+    omega_flap^2 = Omega^2 (1 + e S/I) + K_flap/I and omega_lag^2 = Omega^2 e S/I + K_lag/I (so
+    nu^2 = omega^2/Omega^2 = 1 + e S/I + K_flap/(I Omega^2), ... and at rest omega^2 = K/I), with the
     blade's first and second mass moments about the hinge S = int m (r - e) dr and
     I = int m (r - e)^2 dr (Johnson, Rotorcraft Aeromechanics, 2013, sections 16.3-16.4). A
     hingeless rigid blade has neither motion (infinite frequencies).
@@ -125,8 +126,8 @@ def rigid_blade_frequencies(rotor, rotor_speed: float | None = None) -> dict:
     r = np.linspace(e, rotor.radius, 4001)
     m = rotor.blade.mass_per_length(r / rotor.radius)
     first, second = np.trapezoid(m * (r - e), r), np.trapezoid(m * (r - e) ** 2, r)
-    flap2 = 1.0 + e * first / second + rotor.hub.flap_spring / (second * rotor_speed**2)
-    lag2 = e * first / second + rotor.hub.lag_spring / (second * rotor_speed**2)
+    flap2 = rotor_speed**2 * (1.0 + e * first / second) + rotor.hub.flap_spring / second
+    lag2 = rotor_speed**2 * e * first / second + rotor.hub.lag_spring / second
     if rotor.hub.type in ("teetering", "gimballed"):
         lag2 = np.inf
-    return {"flap": rotor_speed * np.sqrt(flap2), "lag": rotor_speed * np.sqrt(lag2)}
+    return {"flap": np.sqrt(flap2), "lag": np.sqrt(lag2)}
