@@ -42,6 +42,7 @@ from .specs import (
     load,
     load_with_info,
 )
+from .study_output import StudyOutput, study_output
 
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
@@ -51,6 +52,7 @@ __all__ = [
     "laminate_design_problem", "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective",
     "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec",
     "run_global_criterion", "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate",
-    "SpanwiseDistribution", "StrainANN", "StrainANNComp", "TabulatedAirfoil", "train_strain_ann",
-    "TrimmedRotorGroup", "TrimmedVehicleGroup", "TwoCellBoxSection", "validate_strain_ann", "VehicleSpec",
+    "SpanwiseDistribution", "StrainANN", "StrainANNComp", "study_output", "StudyOutput", "TabulatedAirfoil",
+    "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup", "TwoCellBoxSection", "validate_strain_ann",
+    "VehicleSpec",
 ]

@@ -1,19 +1,26 @@
 """The ``mdo-rotor`` command.
 
-Every verb takes a YAML file or the name of a built-in definition. Bad input ends with exit
-status 2 and one message naming the file, the field and the reason (no traceback).
+Every verb takes a YAML file or the name of a built-in definition. Exit status, one rule for
+every verb (docs/command_line.md): 0 the analysis converged; 1 it did not converge or ended
+outside its envelope (the JSON is still printed, with ``converged: false`` and the message);
+2 bad input (a file or a flag), with one line naming the file or the flag, the field and the
+reason, and no JSON; never a traceback.
 """
 
 from __future__ import annotations
 
 import sys
+import traceback
+from pathlib import Path
 
 from . import __version__
 from .commands import catalog, modes, performance, section, stability, study, trim
 from .commands.options import OneLineParser
 from .specs import DefinitionError
 
+EXIT_NOT_CONVERGED = 1      # the analysis did not converge, ended outside its envelope, or failed
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130      # Ctrl-C, the shell's convention
 VERBS = (catalog, section, modes, performance, trim, stability, study)
 
 
@@ -25,6 +32,18 @@ def main(argv: list[str] | None = None) -> int:
     except DefinitionError as error:
         print(f"error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as error:  # noqa: BLE001 - a defect of mdo-rotor, reported in one line, not a traceback
+        print(f"error: internal error of mdo-rotor {args.verb}: {type(error).__name__}: {' '.join(str(error).split())}"
+              f" (at {_innermost_frame(error)}); please report it", file=sys.stderr)
+        return EXIT_NOT_CONVERGED
+
+
+def _innermost_frame(error: BaseException) -> str:
+    frames = traceback.extract_tb(error.__traceback__)
+    return f"{Path(frames[-1].filename).name}:{frames[-1].lineno}" if frames else "unknown place"
 
 
 def build_parser() -> OneLineParser:

@@ -315,7 +315,7 @@ def test_study_run_calls_the_script_with_quick_and_out(tmp_path, monkeypatch, ca
         "import pathlib, sys\n"
         "def main(argv):\n"
         "    out = pathlib.Path(argv[argv.index('--out') + 1])\n"
-        "    out.mkdir(parents=True)\n"
+        "    out.mkdir(parents=True, exist_ok=True)    # the command made it, checking it before any work\n"
         "    (out / 'argv.txt').write_text(' '.join(argv))\n")
     monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
     assert main(["study", "list"]) == 0

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..specs import DefinitionError
+from ..study_output import OutputFolderError, check_output_folder
+from .options import flag_error
 
 STUDIES_FOLDER = Path(__file__).resolve().parents[2] / "studies"
 
@@ -94,6 +96,10 @@ def run_study(args) -> int:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     out = args.out if args.out is not None else Path(getattr(module, "DEFAULT_OUT", f"{study.name}_out"))
+    try:
+        check_output_folder(out)        # before any work: a file, or a folder that cannot be written
+    except OutputFolderError as problem:
+        raise flag_error("--out", str(problem)) from None
     module.main((["--quick"] if args.quick else []) + ["--out", str(out)])
     print(f"results written to {out}/")
     return 0

@@ -19,7 +19,6 @@ About three minutes; ``--quick`` (coarser rotor model, shorter GA) under a minut
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import warnings
@@ -33,6 +32,8 @@ import lower_level  # noqa: E402
 import plots  # noqa: E402
 import report  # noqa: E402
 import upper_level  # noqa: E402
+
+from mdo_rotor.api import study_output  # noqa: E402
 
 ALIASES = ("murugan2005",)
 DEFAULT_OUT = Path("murugan2005_out")
@@ -108,29 +109,30 @@ def main(argv=None) -> dict:
     args = parser.parse_args(argv)
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     out = args.out
-    out.mkdir(parents=True, exist_ok=True)
-    seconds, started = {}, time.perf_counter()
+    with study_output(out) as output:
+        seconds, started = {}, time.perf_counter()
+        upper = upper_level.run_upper_level(out, quick=args.quick)
+        output.partial["upper_level"] = upper
+        seconds["upper level"] = time.perf_counter() - started
+        mark = time.perf_counter()
+        check = formulation_check.run_formulation_check(num_starts=5 if args.quick else 20)
+        output.partial["formulation_check"] = check
+        seconds["formulation check"] = time.perf_counter() - mark
+        mark = time.perf_counter()
+        lower = {label: lower_level.design_box_beams(targets, quick=args.quick)
+                 for label, targets in box_beam_targets(upper, args.quick).items()}
+        seconds["lower level"] = time.perf_counter() - mark
+        mark = time.perf_counter()
+        figures = plots.make_plots(upper, lower, out)
+        plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
+        seconds["plots and N2"] = time.perf_counter() - mark
+        seconds["total"] = time.perf_counter() - started
 
-    upper = upper_level.run_upper_level(out, quick=args.quick)
-    seconds["upper level"] = time.perf_counter() - started
-    mark = time.perf_counter()
-    check = formulation_check.run_formulation_check(num_starts=5 if args.quick else 20)
-    seconds["formulation check"] = time.perf_counter() - mark
-    mark = time.perf_counter()
-    lower = {label: lower_level.design_box_beams(targets, quick=args.quick)
-             for label, targets in box_beam_targets(upper, args.quick).items()}
-    seconds["lower level"] = time.perf_counter() - mark
-    mark = time.perf_counter()
-    figures = plots.make_plots(upper, lower, out)
-    plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
-    seconds["plots and N2"] = time.perf_counter() - mark
-    seconds["total"] = time.perf_counter() - started
-
-    results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
-               "lower_level": lower, "figures": figures, "seconds": seconds}
-    (out / "results.json").write_text(json.dumps(results, indent=2))
-    text = report.markdown(results)
-    (out / "report.md").write_text(text)
+        results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
+                   "lower_level": lower, "figures": figures, "seconds": seconds}
+        text = report.markdown(results)
+        (out / "report.md").write_text(text)
+        output.complete(results)
     print(text)
     return results
 

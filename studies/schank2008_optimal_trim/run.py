@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import functools
-import json
 import re
 import time
 import warnings
@@ -28,7 +27,7 @@ import numpy as np
 import openmdao.api as om
 
 from mdo_rotor.optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
-from mdo_rotor.specs import load
+from mdo_rotor.api import load, study_output
 
 ALIASES = ("schank2008_trim",)
 FT, HP = 0.3048, 745.7
@@ -237,16 +236,19 @@ def main(argv=None):
     # OpenMDAO notes on every set-up that the vehicle's Newton group is atomic for relevance
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     vehicle = load(VEHICLE)
-    results = cases(vehicle, args.quick, None if args.out is None else args.out / "cases")
-    curve = hover_power_curve(vehicle, args.quick)
+    if args.out is None:
+        results = cases(vehicle, args.quick, None)
+        curve = hover_power_curve(vehicle, args.quick)
+    else:
+        with study_output(args.out) as output:
+            results = cases(vehicle, args.quick, args.out / "cases")
+            output.partial["cases"] = results
+            curve = hover_power_curve(vehicle, args.quick)
+            output.complete({"cases": results, "hover_power_curve": [
+                dict(zip(("rotor_speed", "power", "CT_sigma"), point)) for point in curve]})
     print(markdown(results))
     print("\n### Hover power against rotor speed (Fig. 12)\n")
     print(curve_markdown(curve))
-    if args.out is not None:
-        args.out.mkdir(parents=True, exist_ok=True)
-        (args.out / "results.json").write_text(json.dumps(
-            {"cases": results, "hover_power_curve": [dict(zip(("rotor_speed", "power", "CT_sigma"), point))
-                                                     for point in curve]}, indent=2))
     return results, curve
 
 

@@ -1,0 +1,118 @@
+"""The output folder of a study run: checked before any work, ``results.json`` written last.
+
+A study opens its folder with :func:`study_output` and ends with :meth:`StudyOutput.complete`::
+
+    with study_output(out) as output:
+        upper = run_upper_level(out)
+        output.partial["upper_level"] = upper        # kept if the run stops later
+        ...
+        output.complete(results)
+
+On entry the folder is created (or must be a writable folder) and a ``results.json`` left by an
+earlier run is removed, so that a folder never shows stale results. :meth:`StudyOutput.complete`
+writes ``results.json`` with ``"status": "complete"`` atomically (a temporary file renamed over
+it). A run that stops early (an exception, Ctrl-C) writes ``"status": "interrupted"``, the reason
+and what it had put in ``partial``. A run killed outright leaves no ``results.json``: never one
+from another run.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+RESULTS_FILE = "results.json"
+
+
+class OutputFolderError(ValueError):
+    """The output folder cannot be used; the message names it and says why."""
+
+
+def check_output_folder(folder: Path) -> None:
+    """Raise :class:`OutputFolderError` unless ``folder`` is, or can be made, a writable folder.
+
+    Creates the folder (and its parents) when it does not exist.
+    """
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise OutputFolderError(f"'{folder}' is a file, not a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".write-test-"):
+            pass
+    except OSError as error:
+        raise OutputFolderError(f"cannot write in '{folder}' ({error.strerror or error})") from None
+
+
+def json_ready(value):
+    """``value`` with numpy scalars and arrays made plain Python, non-finite floats as None."""
+    if isinstance(value, dict):
+        return {str(key): json_ready(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_ready(item) for item in value]
+    if isinstance(value, np.ndarray):
+        return json_ready(value.tolist())
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
+
+
+def write_json_atomically(path: Path, data) -> None:
+    """Write ``data`` as JSON to ``path`` through a temporary file in the same folder, so that
+    ``path`` holds either the old text or the whole new text, never a part."""
+    path = Path(path)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w") as stream:
+            json.dump(json_ready(data), stream, indent=2)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+
+
+class StudyOutput:
+    """The open output folder of one run (see the module docstring)."""
+
+    def __init__(self, folder: Path):
+        self.folder = Path(folder)
+        self.partial: dict = {}
+        self.started = time.perf_counter()
+        self.completed = False
+
+    @property
+    def results_path(self) -> Path:
+        return self.folder / RESULTS_FILE
+
+    def complete(self, results: dict) -> None:
+        """Write ``results`` with ``status: complete`` and the run's wall time (s)."""
+        write_json_atomically(self.results_path, {"status": "complete", **results,
+                                                  "wall_seconds": time.perf_counter() - self.started})
+        self.completed = True
+
+    def __enter__(self) -> StudyOutput:
+        check_output_folder(self.folder)
+        self.results_path.unlink(missing_ok=True)
+        return self
+
+    def __exit__(self, kind, error, trace) -> bool:
+        if error is not None and not self.completed:
+            reason = "interrupted by the user" if isinstance(error, KeyboardInterrupt) else \
+                f"{type(error).__name__}: {error}"
+            write_json_atomically(self.results_path, {"status": "interrupted", "reason": reason, **self.partial,
+                                                      "wall_seconds": time.perf_counter() - self.started})
+        return False
+
+
+def study_output(folder: Path) -> StudyOutput:
+    """Open ``folder`` for a study run; see the module docstring."""
+    return StudyOutput(folder)

@@ -1,0 +1,70 @@
+"""A study's output folder: checked before any work, results.json written last and atomically,
+never stale, and saying whether the run completed."""
+
+import json
+
+import pytest
+
+from mdo_rotor.api import study_output
+from mdo_rotor.cli import main
+from mdo_rotor.commands import study
+from mdo_rotor.study_output import OutputFolderError, check_output_folder
+
+
+def test_a_complete_run_writes_its_results_last_with_status(tmp_path):
+    out = tmp_path / "out"
+    (tmp_path / "out").mkdir()
+    (out / "results.json").write_text('{"status": "complete", "stale": true}')
+    with study_output(out) as output:
+        assert not (out / "results.json").exists()          # the stale file is gone at the start
+        output.complete({"answer": 42.0, "values": [1.0, float("nan")]})
+    results = json.loads((out / "results.json").read_text())
+    assert results["status"] == "complete" and results["answer"] == 42.0 and "stale" not in results
+    assert results["values"] == [1.0, None]                   # NaN is not JSON: written as null
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]     # no temporary files left
+
+
+@pytest.mark.parametrize("stop, reason", [(KeyboardInterrupt(), "interrupted by the user"),
+                                          (RuntimeError("solver blew up"), "RuntimeError: solver blew up")])
+def test_an_interrupted_run_says_so_and_keeps_its_partial_results(tmp_path, stop, reason):
+    with pytest.raises(type(stop)):
+        with study_output(tmp_path / "out") as output:
+            output.partial["upper_level"] = {"J_v": 0.93}
+            raise stop
+    results = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert results["status"] == "interrupted" and results["reason"] == reason
+    assert results["upper_level"] == {"J_v": 0.93}
+
+
+def test_unusable_output_folders(tmp_path):
+    afile = tmp_path / "a_file"
+    afile.write_text("x")
+    with pytest.raises(OutputFolderError, match="is a file, not a folder"):
+        check_output_folder(afile)
+    with pytest.raises(OutputFolderError, match="cannot write in"):
+        check_output_folder(afile / "out")
+
+
+@pytest.fixture
+def demo_study(tmp_path, monkeypatch):
+    """A study whose run.py records that it started working."""
+    folder = tmp_path / "studies" / "demo_study"
+    folder.mkdir(parents=True)
+    (folder / "README.md").write_text("# A demonstration study\n")
+    (folder / "run.py").write_text(
+        "import pathlib\n"
+        "STARTED = pathlib.Path(__file__).with_name('started')\n"
+        "def main(argv):\n"
+        "    STARTED.write_text('yes')\n")
+    monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
+    return folder
+
+
+def test_study_run_refuses_a_file_or_an_unwritable_folder_before_any_work(demo_study, tmp_path, capsys):
+    afile = tmp_path / "results.txt"
+    afile.write_text("x")
+    for out in (afile, afile / "out"):
+        assert main(["study", "run", "demo_study", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "--out" in err and str(afile) in err
+    assert not (demo_study / "started").exists()
