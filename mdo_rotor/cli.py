@@ -9,6 +9,7 @@ reason, and no JSON; never a traceback.
 
 from __future__ import annotations
 
+import os
 import sys
 import traceback
 from pathlib import Path
@@ -35,6 +36,13 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # The reader of stdout stopped early (`| head`): nothing more can be shown to anyone.
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())   # no second error at exit
+        except (OSError, ValueError):
+            pass
+        return EXIT_NOT_CONVERGED
     except Exception as error:  # noqa: BLE001 - a defect of mdo-rotor, reported in one line, not a traceback
         print(f"error: internal error of mdo-rotor {args.verb}: {type(error).__name__}: {' '.join(str(error).split())}"
               f" (at {_innermost_frame(error)}); please report it", file=sys.stderr)

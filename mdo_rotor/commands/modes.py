@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
 from ..components.dynamics.fan_plot import PLOT_FORMATS, plot_fan
 from ..components.dynamics.modes import rigid_blade_frequencies, rotor_modes
 from ..specs import DefinitionError, load
 from .options import COLLECTIVE, output_file, real, rotor_speed_from, whole
+from .output import print_json
 
 NON_NEGATIVE = real(0.0, what="non-negative (0: the blade at rest)")
 
@@ -73,7 +72,7 @@ def run(args) -> int:
             raise DefinitionError("command line", "--plot", f"cannot write '{plot}' ({error.strerror or error})") from None
         report["plot"] = str(plot)
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
         return 0
     rpm = speed * 60 / (2 * np.pi)
     print(f"modes of {report['rotor']} ({report['hub']} hub, {report['model']}) at "

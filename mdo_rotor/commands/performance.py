@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import openmdao.api as om
 
@@ -12,6 +10,7 @@ from ..components.aerodynamics import bemt
 from ..models.rotor_performance import RotorPerformanceGroup
 from ..specs import DefinitionError, load
 from .options import COLLECTIVE, CT_SIGMA, POSITIVE, flag_error, real, rotor_speed_from, whole
+from .output import print_json
 
 MAX_ANNULI = 1000
 EXIT_NOT_CONVERGED = 1
@@ -132,7 +131,7 @@ def run(args) -> int:
     report["reversed_swirl_annuli"] = bemt.reversed_swirl_annuli(problem.get_val("phi")) if converged else None
     status = 0 if converged else EXIT_NOT_CONVERGED
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
         return status
     title = "hover" if args.verb == "hover" else f"axial flight at {axial_speed:.4g} m/s"
     print(f"{title}: {rotor.name} at {state['rotor_speed']:.4g} rad/s, rho = {state['density']:.4g} kg/m^3")

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
 from ..components.structures.sections import model_of
 from ..specs import load
+from .output import print_json
 
 # (key in the JSON object, property, SI units, label)
 ROWS = (
@@ -67,7 +66,7 @@ def run(args) -> int:
     section = load(args.section, "section")
     report = section_report(section)
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
         return 0
     print(f"section {report['name']} ({report['type']}, {report['material']})")
     for key, _, units, label in ROWS:

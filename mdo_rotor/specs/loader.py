@@ -78,7 +78,7 @@ _YamlLoader.yaml_implicit_resolvers = {
 }
 _YamlLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
-    re.compile(r"""^(?:[-+]?(?:\d[\d_]*)?\.[\d_]*(?:[eE][-+]?\d+)?
+    re.compile(r"""^(?:[-+]?(?:\d[\d_]*\.[\d_]*|\.\d[\d_]*)(?:[eE][-+]?\d+)?
                   |[-+]?\d[\d_]*[eE][-+]?\d+
                   |[-+]?\.(?:inf|Inf|INF)
                   |\.(?:nan|NaN|NAN))$""", re.X),
@@ -144,6 +144,8 @@ class _Loader:
 
     # ------------------------------------------------------------------------- entry points
     def load_reference(self, reference: str, kind: str | None):
+        if not reference.strip():
+            raise DefinitionError(repr(reference), "", "empty: give a file path or the name of a built-in definition")
         if _looks_like_path(reference) or _exists(Path(reference)):
             return self.load_file(Path(reference), reference, kind)
         kinds = find_builtin(reference, kind)
@@ -196,6 +198,8 @@ class _Loader:
             raise DefinitionError(source, "", str(duplicate)) from None
         except yaml.YAMLError as error:
             raise DefinitionError(source, "", f"not valid YAML{_yaml_problem(error, text)}") from None
+        except (ValueError, TypeError, OverflowError) as error:     # a scalar the YAML constructors cannot take
+            raise DefinitionError(source, "", f"not valid YAML: {' '.join(str(error).split())}") from None
         except RecursionError:
             raise DefinitionError(source, "", f"is nested too deeply (more than {MAX_DEPTH} levels) to be a definition") from None
         depth_problem = _structure_problem(document)

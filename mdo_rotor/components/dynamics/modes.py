@@ -80,8 +80,12 @@ def classify(shapes, M):
 def blade_modes(mesh, properties, rotor_speed, condition, num_modes: int | None = None) -> Modes:
     """Modes of a meshed blade with element ``properties`` at ``rotor_speed`` (rad/s)."""
     K, M = beam_fe.assemble(mesh, properties, rotor_speed)
-    eigenvalues, shapes, _ = solve(K, M, condition, num_modes)
-    if np.any(eigenvalues < -1e-9 * max(1.0, abs(eigenvalues).max())):
+    eigenvalues, shapes, free = solve(K, M, condition, num_modes)
+    # Round-off in omega^2 scales with the largest eigenvalue of the (Jacobi-scaled) system, of
+    # the order of max K_ii / M_ii: a free hinge at rest gives -1e-16 of it, a real negative
+    # stiffness far more.
+    spectrum = np.max(np.diag(K)[free] / np.diag(M)[free])
+    if np.any(eigenvalues < -1e-12 * spectrum):
         raise ValueError("the blade has a negative stiffness mode (unstable in vacuum): check the "
                          "root springs and stiffness data")
     fractions, types = classify(shapes, M)
