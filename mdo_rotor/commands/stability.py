@@ -3,9 +3,8 @@ analysis in forward flight and constant-coefficient eigenanalysis in hover and a
 
 from __future__ import annotations
 
-import json
-
 from ..specs import DefinitionError, VehicleSpec, load
+from .output import print_json
 from .trim import (EXIT_NOT_CONVERGED, add_trim_arguments, print_report, print_vehicle_report, setup_rotor_trim,
                    setup_vehicle_trim, solve, trim_report, vehicle_report)
 
@@ -31,13 +30,13 @@ def run(args) -> int:
         raise DefinitionError(rotor.source or rotor.name, "blade",
                               "a rigid blade on a hingeless hub has no degrees of freedom to analyse")
     args.unsteady = not args.quasi_steady
-    converged, message = solve(problem)
-    report = trim_report(problem, rotor, group, state, args, pairs, converged, message)
+    converged, message, violations = solve(problem, rotor, vehicle)
+    report = trim_report(problem, rotor, group, state, args, pairs, converged, message, violations)
     if vehicle is not None:
         report.update(vehicle_report(problem, vehicle, args))
     report.update(stability_report(problem, group) if converged else {"modes": []})
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
     else:
         print_report(report)
         if vehicle is not None:

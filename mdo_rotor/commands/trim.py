@@ -3,17 +3,17 @@ vehicle, in steady flight, with the periodic aeroelastic response and hub loads.
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import openmdao.api as om
 
+from ..components.dynamics.beam_fe import DOF_PER_NODE, root_condition
+from ..components.trim.envelope import envelope_violations
 from ..components.trim.rotor_loads_comp import PERFORMANCE
 from ..models.trimmed_rotor import TrimmedRotorGroup
 from ..models.trimmed_vehicle import TrimmedVehicleGroup
-from ..components.dynamics.beam_fe import DOF_PER_NODE, root_condition
 from ..specs import DefinitionError, VehicleSpec, load
 from .options import COLLECTIVE, CT_SIGMA, flag_error, real, reject_given, whole
+from .output import print_json
 from .performance import add_flight_arguments, check_flight_speed, flight_state
 
 LOADS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
@@ -88,10 +88,10 @@ def run(args) -> int:
     if isinstance(spec, VehicleSpec):
         return run_vehicle(args, spec)
     problem, group, rotor, state, pairs = setup_rotor_trim(args, spec, unsteady=args.unsteady)
-    converged, message = solve(problem)
-    report = trim_report(problem, rotor, group, state, args, pairs, converged, message)
+    converged, message, violations = solve(problem, rotor)
+    report = trim_report(problem, rotor, group, state, args, pairs, converged, message, violations)
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
     else:
         print_report(report)
     return 0 if converged else EXIT_NOT_CONVERGED
@@ -200,22 +200,28 @@ def setup_vehicle_trim(args, vehicle, **options):
     return problem, group, rotor, state, pairs
 
 
-def solve(problem):
-    """Run the trim: ``(converged, failure message)``."""
+def solve(problem, rotor, vehicle=None):
+    """Run the trim: ``(converged, message, violations)``; a solved trim beyond the envelope
+    (``envelope_violations``) is not converged, and the message names the control."""
     try:
         problem.run_model()
     except om.AnalysisError as failure:
-        return False, str(failure)
-    return True, ""
+        solved, message = False, str(failure)
+    else:
+        solved, message = True, ""
+    violations = envelope_violations(lambda name: float(problem.get_val(name)[0]), rotor, vehicle)
+    if solved and violations:
+        message = "the trim lies outside the envelope: " + "; ".join(violations)
+    return solved and not violations, message, violations
 
 
 def run_vehicle(args, vehicle) -> int:
     problem, group, rotor, state, pairs = setup_vehicle_trim(args, vehicle, unsteady=args.unsteady)
-    converged, message = solve(problem)
-    report = trim_report(problem, rotor, group, state, args, pairs, converged, message)
+    converged, message, violations = solve(problem, rotor, vehicle)
+    report = trim_report(problem, rotor, group, state, args, pairs, converged, message, violations)
     report.update(vehicle_report(problem, vehicle, args))
     if args.json:
-        print(json.dumps(report, indent=2))
+        print_json(report)
     else:
         print_report(report)
         print_vehicle_report(report)
@@ -252,11 +258,12 @@ def print_vehicle_report(report) -> None:
         print(f"  {key:<22} {value:>12.5g}")
 
 
-def trim_report(problem, rotor, group, state, args, pairs, converged, message) -> dict:
+def trim_report(problem, rotor, group, state, args, pairs, converged, message, violations) -> dict:
     """The JSON object of ``mdo-rotor trim`` (SI units, angles in rad)."""
     value = lambda name: float(problem.get_val(name)[0])
     nb = rotor.num_blades
-    report = {"rotor": rotor.name, "converged": converged, "trim": pairs,
+    report = {"rotor": rotor.name, "converged": converged, "within_limits": not violations,
+              "limit_violations": violations, "trim": pairs,
               "controls": {name: value(name) for name in ("collective", "cyclic_cos", "cyclic_sin", "shaft_angle")},
               "rotor_speed_rad_s": value("rotor_speed"), "flight_speed": args.speed,
               "advance_ratio": value("advance_ratio"), "density": state["density"],

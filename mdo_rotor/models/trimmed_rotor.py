@@ -18,6 +18,7 @@ from ..components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp, ri
 from ..components.structures.blade_properties import blade_properties
 from ..components.trim import classical
 from ..components.trim.beam_loads_comp import BeamLoadsComp
+from ..components.trim.envelope import EnvelopeMarginsComp
 from ..components.trim.rotor_loads_comp import RotorLoadsComp
 from ..components.trim.wind_tunnel_trim_comp import CONTROLS, WindTunnelTrimComp
 from ..specs import RotorSpec
@@ -176,6 +177,10 @@ class TrimmedRotorGroup(om.Group):
         if self.options["stability"] and self.num_modes:
             self._add_stability(speed_trimmed)
         self._add_after_trim()
+        # Margins of the controls (and a vehicle's attitudes) to the limits of the files: >= 0
+        # inside the envelope; the analyses report a trim with a negative margin as unconverged.
+        vehicle = self.options["vehicle"] if "vehicle" in self.options else None
+        self.add_subsystem("envelope", EnvelopeMarginsComp(rotor=rotor, vehicle=vehicle), promotes=["*"])
 
         # One pass through the subsystems before the first iteration makes the explicit outputs
         # (loads, coefficients) consistent with the guess; after that Newton updates everything.

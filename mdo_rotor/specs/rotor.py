@@ -19,6 +19,7 @@ purely aerodynamic rotor can be written)::
       hinge_offset: 0.0988                # articulated: hinge radius; hingeless: clamp radius
       precone: {value: 2.5, units: deg}
     blade: {uniform: {...}}               # see mdo_rotor.specs.blade
+    control_limits: {collective_min: ..., collective_max: ..., cyclic: ...}   # mdo_rotor.specs.limits
     lock_number: 5.2                      # optional check against the blade's own data
 """
 
@@ -31,6 +32,7 @@ import numpy as np
 from .airfoil import ANGLE_HINT
 from .blade import BladeProperties, parse_blade
 from .distribution import SpanwiseDistribution, parse_distribution
+from .limits import ControlLimits, parse_control_limits
 from .reader import Fields
 
 HUB_TYPES = ("articulated", "hingeless", "teetering", "gimballed")
@@ -104,6 +106,7 @@ class RotorSpec:
     lock_number: float | None = None
     description: str = ""
     source: str = field(default="", compare=False)
+    control_limits: ControlLimits = field(default_factory=ControlLimits)
 
     kind = "rotor"
 
@@ -191,12 +194,13 @@ def parse_rotor(fields: Fields, name: str) -> RotorSpec:
         blade = parse_blade(blade_fields, radius=radius, rotor_speed=rotor_speed,
                             root_r=hub.hinge_offset / radius)
     lock_number = _check_lock_number(fields, hub, blade, chord, airfoils, radius)
+    control_limits = parse_control_limits(fields.mapping("control_limits", None))
     description = fields.text("description", "")
     fields.finish()
     return RotorSpec(
         name, num_blades, radius, root_cutout, rotor_speed, hub, rotation, chord,
         twist if twist is not None else SpanwiseDistribution.constant(0.0, "rad"),
-        sweep, airfoils, blade, lock_number, description, fields.context.source)
+        sweep, airfoils, blade, lock_number, description, fields.context.source, control_limits)
 
 
 def _parse_hub(fields: Fields, radius: float, root_cutout: float) -> HubSpec:

@@ -22,15 +22,17 @@ File form::
     wing: {area, span, lift_slope, CLmax, incidence, zero_lift_angle, cd0, oswald_efficiency, x, z}
     elevator: {area, arm, z, lift_slope, effectiveness, incidence, max_deflection}
     auxiliary_thrust: {max_thrust, x, z, thrust_angle, propulsive_efficiency}
+    attitude_limits: {pitch, roll, shaft_tilt}   # mdo_rotor.specs.limits
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .airfoil import ANGLE_HINT
+from .limits import AttitudeLimits, parse_attitude_limits
 from .reader import Fields
 
 CONFIGURATIONS = ("helicopter", "gyroplane", "compound")
@@ -105,7 +107,7 @@ class ElevatorSpec:
 @dataclass(frozen=True)
 class AuxiliaryThrustSpec:
     """Propeller or jet: thrust line through (x, z), tilted ``thrust_angle`` nose-up from the
-    body x axis; ``max_thrust`` (N) bounds the trim variable."""
+    body x axis; ``max_thrust`` (N) bounds the trimmed thrust (the envelope, either way)."""
 
     max_thrust: float
     x: float = 0.0
@@ -133,6 +135,7 @@ class VehicleSpec:
     auxiliary_thrust: AuxiliaryThrustSpec | None = None
     description: str = ""
     source: str = ""
+    attitude_limits: AttitudeLimits = field(default_factory=AttitudeLimits)
 
     kind = "vehicle"
 
@@ -159,6 +162,7 @@ def parse_vehicle(fields: Fields, name: str) -> VehicleSpec:
     wing = _optional(fields, "wing", _parse_wing, radius)
     elevator = _optional(fields, "elevator", _parse_elevator, radius)
     auxiliary = _optional(fields, "auxiliary_thrust", _parse_auxiliary, radius)
+    attitude_limits = parse_attitude_limits(fields.mapping("attitude_limits", None))
     description = fields.text("description", "")
 
     if configuration == "helicopter" and tail_rotor is None:
@@ -172,7 +176,7 @@ def parse_vehicle(fields: Fields, name: str) -> VehicleSpec:
     fields.finish()
     return VehicleSpec(name, configuration, gross_weight, main_rotor, shaft_tilt, cg_x, cg_z, fuselage,
                        tilting_shaft, tail_rotor, wing, elevator, auxiliary, description,
-                       fields.context.source)
+                       fields.context.source, attitude_limits)
 
 
 def _optional(fields: Fields, key: str, parse, radius: float):

@@ -123,9 +123,9 @@ def test_autorotation_has_no_solution_above_the_collective_limit(naca_rotor):
 
 
 def test_total_derivatives_through_the_trim():
-    """check_totals on a reduced model: hub loads, power and the trimmed collective with respect to
-    the element stiffnesses and masses, the flight speed and the shaft angle (finite differences
-    as the reference: the modes come from an eigensolver)."""
+    """check_totals on a reduced model: hub loads, power, the trimmed collective and the envelope
+    margins with respect to the element stiffnesses and masses, the flight speed and the shaft
+    angle (finite differences as the reference: the modes come from an eigensolver)."""
     rotor = load("murugan2005_rotor")
     problem = om.Problem(reports=False)
     problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=5, num_elements=4,
@@ -137,6 +137,7 @@ def test_total_derivatives_through_the_trim():
     problem.model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2, 4 * 6 + 4], flat_indices=True, upper=1e6)
     problem.model.add_constraint("root_loads_nrev", indices=[6 + 4], flat_indices=True, upper=1e6)
     problem.model.add_constraint("collective", upper=1.0)
+    problem.model.add_constraint("envelope_margins", lower=0.0)      # the controls' margins to their limits
     problem.setup()
     problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
     problem.set_val("shaft_angle", np.radians(-4.0))

@@ -15,6 +15,9 @@ assumptions:
     definition (Eq. 8) reproduces c_e = 1.48, 2.07 and 2.52 ft for its three designs"
   hub.hinge_offset: "rigid hub: the elastic blade is clamped at the root station"
   airfoil: "not given; NACA 64-series analytic polar"
+  control_limits: "not given; the 400 kt cruise needs about 62 deg at 0.75R (the inflow angle
+    atan(V / 0.75 Omega R) = 61.5 deg at 375 rpm), so the collective travels to 70 deg, as
+    proprotors' do"
 num_blades: 3
 radius: {value: 12.5, units: ft}
 root_cutout: {value: 0.0365, units: R}
@@ -23,6 +26,7 @@ chord: {units: R, polynomial: {about: 0.75, coefficients: [0.121, -0.152, -0.487
 twist: {units: deg, polynomial: {about: 0.75, coefficients: [0.204, -36.82, 7.43, -17.79]}}     # Eq. 28, Table 6
 quarter_chord_offset: {units: R, polynomial: {about: 0.0, coefficients: [0.0, 0.0349, 0.0707]}} # Eq. 29, Table 6
 airfoil: naca64_proprotor_analytic
+control_limits: {collective_min: {value: -10, units: deg}, collective_max: {value: 70, units: deg}}
 hub:
   type: hingeless
   hinge_offset: {value: 0.0365, units: R}
