@@ -45,7 +45,23 @@ def exits_cleanly(argv) -> tuple[int, str]:
     elif "--json" in argv:
         report = strict_json(out.getvalue())
         assert report.get("converged", True) is (status == 0), (argv, status)
+        if status == 0:         # a converged result has every number (null only where documented)
+            assert not nulls(report), (argv, nulls(report))
     return status, err
+
+
+# Keys documented as null in a converged result: no efficiency outside the thrusting state, no
+# lag mode, no per-rev frequency at rest.
+NULLABLE = {"propulsive_efficiency", "lag_damping_ratio", "frequencies_per_rev"}
+
+
+def nulls(report, path="") -> list[str]:
+    """Paths of the null values of a JSON object outside the documented ones."""
+    if isinstance(report, dict):
+        return [p for key, value in report.items() if key not in NULLABLE for p in nulls(value, f"{path}.{key}")]
+    if isinstance(report, list):
+        return [p for i, value in enumerate(report) for p in nulls(value, f"{path}[{i}]")]
+    return [path] if report is None else []
 
 
 @given(text=mutated_definition())
