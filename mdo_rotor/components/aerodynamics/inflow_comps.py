@@ -118,6 +118,11 @@ class InflowStatesComp(om.ImplicitComponent):
     - ``pitt_peters``: the steady Pitt-Peters states ``L [CT, C_roll, C_pitch]``
       (``inflow.pitt_peters_gain``) from the aerodynamic thrust and lift moments.
 
+    The momentum balances are residuals multiplied through by their mass-flow parameters,
+    ``2 inflow_0 sqrt(mu^2 + lambda^2) - kappa CT`` (``inflow.momentum_residual``) and the rows of
+    ``inflow.pitt_peters_residuals``: the same roots, but finite slopes where the thrust and the
+    flow through the disk vanish in hover, so that Newton solves zero and negative thrust too
+    (with the wake skew of a negative thrust that of its mirror image, ``inflow.wake_skew``).
     Partials by complex step (three residuals of a few scalars).
     """
 
@@ -144,21 +149,20 @@ class InflowStatesComp(om.ImplicitComponent):
         total = inputs["normal_flow_ratio"][0] + lam0
         model, kappa = self.options["model"], self.options["induced_factor"]
         if model == "pitt_peters":
-            gain = inflow.pitt_peters_gain(mu, total, lam0)
-            loading = np.array([inputs["CT"][0], inputs["C_roll"][0], inputs["C_pitch"][0]], dtype=gain.dtype)
-            target = gain @ loading
-            residuals["inflow_0"], residuals["inflow_sin"], residuals["inflow_cos"] = (
-                lam0 - target[0], lam_s - target[1], lam_c - target[2])
+            loading = (inputs["CT"][0], inputs["C_roll"][0], inputs["C_pitch"][0])
+            residuals["inflow_0"], residuals["inflow_sin"], residuals["inflow_cos"] = \
+                inflow.pitt_peters_residuals((lam0, lam_s, lam_c), loading, mu, total)
             return
-        residuals["inflow_0"] = lam0 - kappa * inputs["CT"][0] / (2.0 * np.sqrt(mu**2 + total**2))
+        residuals["inflow_0"] = inflow.momentum_residual(lam0, total, mu, inputs["CT"][0], kappa)
         if model == "linear":
-            k_x, k_y = inflow.drees_coefficients(mu, total)
+            k_x, k_y = inflow.drees_coefficients(mu, total, lam0)
             residuals["inflow_sin"], residuals["inflow_cos"] = lam_s - k_y * lam0, lam_c - k_x * lam0
         else:
             residuals["inflow_sin"], residuals["inflow_cos"] = lam_s, lam_c
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        if not np.isfinite(outputs["inflow_0"][0]) or outputs["inflow_0"][0] <= 0.0:
+        # zero and negative inflow are states (zero and negative thrust); only a failed solve is reset
+        if not np.isfinite(outputs["inflow_0"][0]):
             outputs["inflow_0"] = np.sqrt(max(inputs["CT"][0], 1e-6) / 2.0)
 
 

@@ -81,3 +81,44 @@ def test_drees_linear_inflow():
     values = problem.get_val("local_inflow")
     # psi = 0 (blade aft): 0.03 (1 + k_x r) + mu tan(alpha)
     assert values[0] == pytest.approx(0.03 * (1 + k_x * x) + mu * np.tan(0.02))
+
+
+@pytest.mark.parametrize("ct", [0.008, 0.0, -0.008])
+def test_momentum_residual_in_hover_is_sign_correct_and_regular_at_zero_thrust(ct):
+    """Momentum theory in hover, T = 2 rho A v |v| (Johnson, Rotorcraft Aeromechanics, 2013,
+    section 4.1; for a negative thrust the induced flow reverses, section 4.1.3's windmill
+    branch): lambda_i = sign(CT) sqrt(|CT|/2). In the form 2 lambda_i sqrt(mu^2 + lambda^2) - CT
+    the slopes stay finite at zero thrust: dR/dCT = -1 and dR/dlambda_i = 4 |lambda_i|, where
+    Glauert's divided form has d(lambda_i)/dCT = 1/(2 |lambda_i|), unbounded."""
+    lam = np.sign(ct) * np.sqrt(abs(ct) / 2.0)
+    assert inflow.momentum_residual(lam, lam, 0.0, ct) == pytest.approx(0.0, abs=1e-16)
+    h = 1e-30
+    d_lambda = np.imag(inflow.momentum_residual(lam + 1j * h, lam + 1j * h, 0.0, ct)) / h
+    d_ct = np.imag(inflow.momentum_residual(lam, lam, 0.0, ct + 1j * h)) / h
+    assert d_lambda == pytest.approx(4.0 * abs(lam), abs=1e-14)
+    assert d_ct == pytest.approx(-1.0)
+
+
+def test_momentum_residual_has_glauerts_root_in_forward_flight():
+    """Away from zero mass flow the regular form has the root of Glauert's
+    lambda_i = CT/(2 sqrt(mu^2 + lambda^2)) (Johnson, section 5.1), here solved by bisection."""
+    from scipy.optimize import brentq
+
+    mu, normal, ct = 0.3, -0.02, 0.007
+    induced = brentq(lambda v: v - ct / (2 * np.hypot(mu, normal + v)), 1e-6, 1.0, xtol=1e-15)
+    assert inflow.momentum_residual(induced, normal + induced, mu, ct) == pytest.approx(0.0, abs=1e-15)
+
+
+@pytest.mark.parametrize("mu", [0.0, 0.2])
+def test_wake_skew_of_a_negative_thrust_is_its_mirror_image(mu):
+    """A rotor with negative thrust is the mirror image in the disk plane of one with positive
+    thrust: its wake goes up, skewed by atan(mu/|lambda|); in hover there is no skew (and Drees'
+    k_x = 4/3 (1 - cos chi - 1.8 mu^2)/sin chi, Johnson, Table 11.1, is that of the mirror rotor)
+    instead of chi = 180 deg, where k_x has a pole."""
+    lam = -0.03
+    assert inflow.wake_skew(mu, lam, mean_induced=lam) == pytest.approx(np.arctan2(mu, -lam), abs=1e-15)
+    assert inflow.drees_coefficients(mu, lam, lam) == pytest.approx(inflow.drees_coefficients(mu, -lam, -lam))
+    if mu == 0.0:
+        assert inflow.drees_coefficients(mu, lam, lam)[0] == 0.0
+    # positive thrust with the flow up through the disk (autorotation): the skew beyond 90 deg, as before
+    assert inflow.wake_skew(mu, lam, mean_induced=0.01) == pytest.approx(np.arctan2(mu, lam))

@@ -6,6 +6,7 @@ import dataclasses
 import numpy as np
 import pytest
 import scipy.integrate
+from scipy.optimize import brentq
 
 from mdo_rotor.components.aerodynamics.inflow_comps import FlightStateComp, InflowStatesComp
 from mdo_rotor.components.trim import classical
@@ -197,3 +198,40 @@ def test_vehicle_equations_partials():
               "torque": 4e4, "flight_speed": 40.0, "pitch_attitude": -0.05, "roll_attitude": -0.04,
               "tail_rotor_thrust": 5e3, "climb_angle": 0.02}
     check_partials(comp, inputs, method="fd", atol=1e-6, rtol=1e-5, step=1e-6, step_calc="rel")
+
+
+@pytest.mark.parametrize("model", ["uniform", "linear", "pitt_peters"])
+@pytest.mark.parametrize("mu", [0.0, 0.25])
+def test_inflow_states_are_odd_in_the_loading(model, mu):
+    """Mirror symmetry of momentum theory (with the shaft normal to the flow): negating the thrust,
+    the lift moments and the induced inflow negates every residual, so a negative thrust has the
+    upward inflow of the positive one (Johnson, Rotorcraft Aeromechanics, 2013, section 4.1)."""
+    values = {"CT": 0.006, "C_roll": 2e-4, "C_pitch": -3e-4, "advance_ratio": mu, "normal_flow_ratio": 0.0,
+              "inflow_0": 0.04, "inflow_sin": -0.01, "inflow_cos": 0.005}
+    flipped = {k: (v if k in ("advance_ratio", "normal_flow_ratio") else -v) for k, v in values.items()}
+    up, down = inflow_residuals(model, **values), inflow_residuals(model, **flipped)
+    for name in up:
+        assert down[name] == pytest.approx(-up[name], abs=1e-15)
+
+
+@pytest.mark.parametrize("model", ["uniform", "linear", "pitt_peters"])
+def test_inflow_states_at_zero_thrust_in_hover(model):
+    """Zero thrust and no moments in hover: the state with no induced flow satisfies every model,
+    and the residuals stay finite with finite slopes there (the mass-flow parameters vanish, as
+    in ``inflow.momentum_residual``), checked by central differences about it."""
+    zero = {"CT": 0.0, "C_roll": 0.0, "C_pitch": 0.0, "advance_ratio": 0.0, "normal_flow_ratio": 0.0,
+            "inflow_0": 0.0, "inflow_sin": 0.0, "inflow_cos": 0.0}
+    assert all(value == 0.0 for value in inflow_residuals(model, **zero).values())
+    near = dict(zero, CT=2e-6, C_roll=1e-8, C_pitch=-1e-8, inflow_0=1e-3, inflow_sin=1e-5, inflow_cos=-1e-5)
+    check_partials(InflowStatesComp(model=model), near, method="fd", step=1e-9, atol=1e-6, rtol=1e-5)
+
+
+def test_pitt_peters_states_give_colemans_gradient_in_forward_flight():
+    """Steady Pitt-Peters with thrust only: lambda_0 = CT/(2 V_T) and lambda_c = (15 pi/32)
+    tan(chi/2) lambda_0, Coleman-Feingold-Stempin's gradient (Peters & HaQuang, JAHS 33(4), 1988)."""
+    mu, ct = 0.2, 0.006
+    lam0 = brentq(lambda v: v - ct / (2 * np.hypot(mu, v)), 1e-6, 1.0, xtol=1e-15)
+    lam_c = 15 * np.pi / 32 * np.tan(np.arctan2(mu, lam0) / 2) * lam0
+    residuals = inflow_residuals("pitt_peters", CT=ct, C_roll=0.0, C_pitch=0.0, advance_ratio=mu,
+                                 normal_flow_ratio=0.0, inflow_0=lam0, inflow_sin=0.0, inflow_cos=lam_c)
+    assert max(abs(v) for v in residuals.values()) < 1e-15
