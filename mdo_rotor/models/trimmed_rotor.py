@@ -282,17 +282,24 @@ class TrimmedRotorGroup(om.Group):
             lock = 8.0
         slope = airfoil_lift_slope(rotor.airfoil_at(0.75))
         twist = twist_tip - twist_root
-        if trim.get("shaft_angle") == "torque" and "collective" not in trim and mu > 0.05:
-            # autorotation at a fixed collective: the shaft angle from the energy balance
+        fixed_collective = "collective" not in trim
+        if fixed_collective:
             collective = inputs["flight.collective"][0] if "flight.collective" in inputs else \
                 inputs["performance.collective"][0]
+        if trim.get("shaft_angle") == "torque" and fixed_collective and mu > 0.05:
+            # autorotation at a fixed collective: the shaft angle from the energy balance
             auto = classical.autorotation_guess(collective + twist_root, mu, twist, slope, self.solidity,
                                                 profile_drag_coefficient(rotor))
             outputs["shaft_angle"] = auto["shaft_angle"]
             alpha = auto["shaft_angle"]
             mu, mu_z = speed * np.cos(alpha) / tip, -speed * np.sin(alpha) / tip
-        guess = classical.trim_guess(ct_sigma, mu, mu_z, twist, lock, slope, self.solidity)
-        guess["collective"] -= twist_root
+            guess = classical.trim_guess(ct_sigma, mu, mu_z, twist, lock, slope, self.solidity)
+        elif fixed_collective:
+            # the thrust (and inflow) of the classical rotor at this collective, which may be zero
+            guess = classical.collective_guess(collective + twist_root, mu, mu_z, twist, lock, slope, self.solidity)
+        else:
+            guess = classical.trim_guess(ct_sigma, mu, mu_z, twist, lock, slope, self.solidity)
+            guess["collective"] -= twist_root
         for control in ("collective", "cyclic_cos", "cyclic_sin"):
             if control in trim:
                 outputs[control] = guess[control]

@@ -14,6 +14,7 @@ sections 5.3-5.5, with theta_1s multiplying sin psi):
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import brentq
 
 
 def thrust_and_flapping(theta_0, theta_1c, theta_1s, theta_tw, inflow, mu, lock_number, lift_slope, solidity):
@@ -61,6 +62,34 @@ def trim_guess(ct_sigma, mu, normal_flow_ratio, theta_tw, lock_number, lift_slop
     beta_0 = lock_number * (theta_0 * (1 + mu**2) / 8 + theta_tw * (0.1 + mu**2 / 12) + mu * theta_1s / 6 - inflow / 6)
     theta_1c = 4 / 3 * mu * beta_0 / (1 + mu**2 / 2)
     return {"collective": theta_0, "cyclic_cos": theta_1c, "cyclic_sin": theta_1s, "inflow_0": induced}
+
+
+def collective_guess(theta_0, mu, normal_flow_ratio, theta_tw, lock_number, lift_slope, solidity):
+    """Cyclics (cos, sin), mean induced inflow and CT of a rotor at the fixed collective
+    ``theta_0`` (rad at r = 0) with zero first-harmonic flapping: the thrust and flapping rows of
+    ``trim_guess`` with theta_0 given, and the momentum inflow as the root of the regular form
+    ``2 lambda_i sqrt(mu^2 + lambda^2) = CT`` (``inflow.momentum_residual``), which is zero at zero
+    thrust and negative (upward) for a negative thrust. The root is bracketed in
+    ``[-1, 1]``: the momentum term grows as lambda_i |lambda_i| and the blade-element thrust is
+    bounded."""
+    def theta_1s(inflow):
+        return (-2 * mu * theta_tw + 2 * mu * inflow - 8 / 3 * mu * theta_0) / (1 + 1.5 * mu**2)
+
+    def thrust(inflow):
+        pitch_weight, twist_weight, inflow_term = axial_thrust_integrals(inflow)
+        return solidity * lift_slope / 2 * (theta_0 * (pitch_weight + mu**2 / 2) + mu * theta_1s(inflow) / 2
+                                            + theta_tw * (twist_weight + mu**2 / 4) - inflow_term)
+
+    def miss(induced):
+        inflow = normal_flow_ratio + induced
+        return 2.0 * induced * np.sqrt(mu**2 + inflow**2) - thrust(inflow)
+
+    induced = brentq(miss, -1.0, 1.0, xtol=1e-15, rtol=1e-12)
+    inflow = normal_flow_ratio + induced
+    sine = theta_1s(inflow)
+    beta_0 = lock_number * (theta_0 * (1 + mu**2) / 8 + theta_tw * (0.1 + mu**2 / 12) + mu * sine / 6 - inflow / 6)
+    return {"cyclic_cos": 4 / 3 * mu * beta_0 / (1 + mu**2 / 2), "cyclic_sin": sine, "inflow_0": induced,
+            "CT": thrust(inflow)}
 
 
 def autorotation_guess(collective, mu, theta_tw, lift_slope, solidity, profile_drag):
