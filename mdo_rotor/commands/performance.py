@@ -51,6 +51,9 @@ def register(verbs) -> None:
         add_flight_arguments(parser)
         parser.add_argument("--root-loss", action="store_true", help="add Prandtl's root loss")
         parser.add_argument("--small-angle", action="store_true", help="classical small-angle helicopter BEMT")
+        parser.add_argument("--no-swirl-drag", action="store_true",
+                            help="leave the profile drag's torque out of the swirl momentum balance "
+                                 "(the swirl of the lift only)")
         parser.add_argument("--radial", type=whole(2, MAX_ANNULI), default=40,
                             help=f"blade-element annuli (default 40, from 2 to {MAX_ANNULI})")
         parser.add_argument("--solidity", type=real(0.0, 1.0, lower_open=True), default=None,
@@ -93,7 +96,8 @@ def run(args) -> int:
                  if getattr(args, name.lower()) is not None), (None, None))
     problem = om.Problem(reports=False)
     group = RotorPerformanceGroup(rotor=rotor, num_radial=args.radial, tip_loss=not args.no_tip_loss,
-                                  root_loss=args.root_loss, small_angle=args.small_angle, trim_to=trim[0],
+                                  root_loss=args.root_loss, small_angle=args.small_angle,
+                                  swirl_drag=not args.no_swirl_drag, trim_to=trim[0],
                                   solidity=args.solidity)
     problem.model.add_subsystem("rotor", group, promotes=["*"])
     problem.setup()
@@ -115,13 +119,13 @@ def run(args) -> int:
               "collective_rad": value("collective"),
               "rotor_speed_rad_s": state["rotor_speed"], "axial_speed": axial_speed, "density": state["density"],
               "speed_of_sound": state["speed_of_sound"], "solidity": group.performance.solidity,
-              "tip_loss": not args.no_tip_loss}
+              "tip_loss": not args.no_tip_loss, "swirl_drag": not args.no_swirl_drag}
     if not converged:
         report["message"] = message
     for name in ("thrust", "torque", "power", "induced_power", "profile_power", "swirl_power", "CT", "CP",
                  "CT_sigma", "CP_sigma"):
         report[name] = value(name)
-    report["flow_state"] = flow_state(report["thrust"], report["power"])
+    report["flow_state"] = flow_state(report["CT"], report["power"])
     if args.verb == "hover":
         report["figure_of_merit"] = value("figure_of_merit")
     else:
@@ -129,6 +133,7 @@ def run(args) -> int:
         report["propulsive_efficiency"] = (value("propulsive_efficiency")
                                            if report["flow_state"] == "thrusting" else None)
     report["reversed_swirl_annuli"] = bemt.reversed_swirl_annuli(problem.get_val("phi")) if converged else None
+    report["zero_flow_annuli"] = bemt.zero_flow_annuli(problem.get_val("phi")) if converged else None
     status = 0 if converged else EXIT_NOT_CONVERGED
     if args.json:
         print_json(report)
@@ -152,7 +157,15 @@ def run(args) -> int:
     if report["flow_state"] != "thrusting":
         print(f"  the rotor is in a {report['flow_state']} state (thrust or power not positive); the BEMT "
               "formulation covers thrusting rotors")
+    if report["zero_flow_annuli"] and report["swirl_drag"]:
+        print(f"  {report['zero_flow_annuli']} annuli have no flow through them (zero thrust): with the profile drag "
+              "in the swirl momentum balance their swirl equals the blade speed and they carry no load; "
+              "--no-swirl-drag gives their profile power")
     return status
+
+
+# |CT| below this is the round-off of a zero thrust (annulus loads at inflow angles of 1e-24 rad)
+ZERO_THRUST = 1e-12
 
 
 def finite_or_none(value) -> float | None:
@@ -161,11 +174,11 @@ def finite_or_none(value) -> float | None:
     return value if np.isfinite(value) else None
 
 
-def flow_state(thrust: float | None, power: float | None) -> str | None:
-    """``thrusting`` (thrust and power positive), ``windmill`` (power extracted from the flow) or
-    ``brake`` (negative thrust with power absorbed); None when either is unknown."""
-    if thrust is None or power is None:
+def flow_state(thrust_coefficient: float | None, power: float | None) -> str | None:
+    """``thrusting`` (thrust and power positive, or zero thrust), ``windmill`` (power extracted from
+    the flow) or ``brake`` (negative thrust with power absorbed); None when either is unknown."""
+    if thrust_coefficient is None or power is None:
         return None
     if power < 0.0:
         return "windmill"
-    return "thrusting" if thrust > 0.0 else "brake"
+    return "brake" if thrust_coefficient < -ZERO_THRUST else "thrusting"

@@ -6,7 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.aerodynamics import bemt
-from ..components.aerodynamics.bemt_comps import BEMTInflowComp, BEMTPerformanceComp, performance
+from ..components.aerodynamics.bemt_comps import KERNEL_OPTIONS, BEMTInflowComp, BEMTPerformanceComp, performance
 from ..specs import RotorSpec
 
 TRIM_TARGETS = {"thrust": "N", "CT_sigma": None, "CP_sigma": None, "power": "W"}
@@ -29,6 +29,8 @@ class RotorPerformanceGroup(om.Group):
         self.options.declare("tip_loss", types=bool, default=True, desc="Prandtl tip loss")
         self.options.declare("root_loss", types=bool, default=False, desc="Prandtl root loss")
         self.options.declare("small_angle", types=bool, default=False, desc="small-angle helicopter BEMT")
+        self.options.declare("swirl_drag", types=bool, default=True,
+                             desc="the profile drag's torque in the swirl momentum balance (BEMTInflowComp)")
         self.options.declare("trim_to", default=None, values=(None, *TRIM_TARGETS),
                              desc="quantity the collective is trimmed to")
         self.options.declare("solidity", types=float, default=None, allow_none=True,
@@ -36,7 +38,7 @@ class RotorPerformanceGroup(om.Group):
         self.options.declare("collective_guess", types=float, default=0.15, desc="initial collective (rad)")
 
     def setup(self):
-        shared = {key: self.options[key] for key in ("rotor", "num_radial", "tip_loss", "root_loss", "small_angle")}
+        shared = {key: self.options[key] for key in ("rotor", "num_radial", *KERNEL_OPTIONS)}
         self.add_subsystem("inflow", BEMTInflowComp(**shared), promotes_inputs=["*"], promotes_outputs=["phi"])
         self.add_subsystem("performance", BEMTPerformanceComp(**shared, solidity=self.options["solidity"]),
                            promotes=["*"])
@@ -78,7 +80,7 @@ class RotorPerformanceGroup(om.Group):
         scalars = {name: inputs[f"performance.{name}"][0]
                    for name in ("rotor_speed", "axial_speed", "density", "speed_of_sound")}
         wanted = inputs[f"trim.{target}_target"][0]
-        options = {key: comp.options[key] for key in ("tip_loss", "root_loss", "small_angle")}
+        options = {key: comp.options[key] for key in KERNEL_OPTIONS}
         solidity = self.performance.solidity
 
         def miss(collective):

@@ -13,7 +13,19 @@ velocities ``v = k W`` and ``u = k' W`` at the disk; with ``W sin phi = V + v`` 
     R(phi) = sin(phi) - k - (V/(Omega r)) (cos(phi) + k') = 0,    W = Omega r / (cos(phi) + k'),
 
 which, unlike the axial-induction form of CCBlade (Ning, Wind Energy 17, 2014), stays regular in
-hover (V = 0: sin phi = k). The ``small_angle`` option is the classical helicopter BEMT
+hover (V = 0: sin phi = k). It is solved multiplied through by sin(phi),
+
+    sin(phi)^2 - sigma' cn/(4 F) - (V/(Omega r)) (sin(phi) cos(phi) + sigma' ct'/(4 F)) = 0,
+
+the same roots on 0 < phi < pi, but finite at phi = 0, where no air goes through the annulus:
+in hover an untwisted blade at zero pitch has the root phi = 0 (no thrust, no induced flow;
+``zero_flow_annuli``), which k's 0/0 hid. ``ct'`` is ``ct`` with the profile drag's torque in the
+swirl (``swirl_drag``, the default of CCBlade and of AeroDyn's TIDrag), ``cl sin(phi)`` without
+(the swirl of the lift, Glauert's vortex theory). With the drag in the swirl an annulus without
+mass flow cannot balance its drag torque by a finite swirl: the momentum swirl takes the whole
+blade speed, W = Omega r sin(phi)/(sin(phi) cos(phi) + sigma' ct/(4 F)) = 0, and the annulus
+carries no load; without it W = Omega r/(cos(phi) + sigma' cl/(4 F)) stays Omega r at zero lift
+and the power is the profile power. The ``small_angle`` option is the classical helicopter BEMT
 (Leishman, Principles of Helicopter Aerodynamics, 2006, section 3.2): W = Omega r, cn = cl,
 ct = cl phi + cd, no swirl, which for linear lift gives Leishman's closed-form inflow.
 
@@ -85,21 +97,26 @@ def section_coefficients(geometry: BEMTGeometry, alpha, mach):
 
 
 def loss_factor(geometry: BEMTGeometry, phi, tip_loss: bool, root_loss: bool):
-    """Prandtl tip and root loss factor F(phi) per annulus."""
+    """Prandtl tip and root loss factor F(phi) per annulus. At phi = 0 (no flow through the
+    annulus) the exponent is infinite and F = 1, its limit, with zero slope."""
     s = cs_safe.abs(np.sin(phi))
+    flow = np.real(s) > 0.0
+    s = np.where(flow, s, 1.0)
     factor = np.ones_like(phi)
     half_blades = geometry.num_blades / 2.0
     if tip_loss:
         f = half_blades * (geometry.radius - geometry.r) / (geometry.r * s)
-        factor = factor * (2.0 / np.pi) * np.arccos(np.exp(-f))
+        factor = factor * np.where(flow, (2.0 / np.pi) * np.arccos(np.exp(-f)), 1.0)
     if root_loss and geometry.root > 0.0:
         f = half_blades * (geometry.r - geometry.root) / (geometry.root * s)
-        factor = factor * (2.0 / np.pi) * np.arccos(np.exp(-f))
+        factor = factor * np.where(flow, (2.0 / np.pi) * np.arccos(np.exp(-f)), 1.0)
     return factor
 
 
 def _state(geometry, phi, collective, rotor_speed, axial_speed, speed_of_sound, options):
-    """Angle of attack, coefficients, loss and the k, k' of the residual."""
+    """Angle of attack, coefficients, loss and the momentum terms of the residual, ``k sin(phi)
+    = sigma' cn/(4 F)`` and ``k' sin(phi) = sigma' ct'/(4 F)`` (``ct' = ct`` with the drag in the
+    swirl, ``cl sin(phi)`` without; no swirl in the small-angle form)."""
     omega_r = rotor_speed * geometry.r
     alpha = collective + geometry.twist - phi
     mach = np.sqrt(axial_speed**2 + omega_r**2) / speed_of_sound * np.cos(geometry.sweep)
@@ -111,16 +128,22 @@ def _state(geometry, phi, collective, rotor_speed, axial_speed, speed_of_sound, 
     else:
         sin_phi, cos_phi = np.sin(phi), np.cos(phi)
         cn, ct = cl * cos_phi - cd * sin_phi, cl * sin_phi + cd * cos_phi
-    k = geometry.local_solidity * cn / (4.0 * F * sin_phi)
-    k_swirl = 0.0 * k if options["small_angle"] else geometry.local_solidity * ct / (4.0 * F * sin_phi)
+    k_sin = geometry.local_solidity * cn / (4.0 * F)
+    if options["small_angle"]:
+        k_swirl_sin = 0.0 * k_sin
+    else:
+        swirl_force = ct if options.get("swirl_drag", True) else cl * sin_phi
+        k_swirl_sin = geometry.local_solidity * swirl_force / (4.0 * F)
     return dict(omega_r=omega_r, alpha=alpha, mach=mach, cl=cl, cd=cd, cm=cm, F=F, sin_phi=sin_phi,
-                cos_phi=cos_phi, cn=cn, ct=ct, k=k, k_swirl=k_swirl)
+                cos_phi=cos_phi, cn=cn, ct=ct, k_sin=k_sin, k_swirl_sin=k_swirl_sin)
 
 
 def residual(geometry, phi, collective, rotor_speed, axial_speed, speed_of_sound, options):
-    """Non-dimensional BEMT residual per annulus (see the module docstring)."""
+    """Non-dimensional BEMT residual per annulus (see the module docstring), multiplied through by
+    sin(phi): ``sin(phi)^2 - k sin(phi) - (V/(Omega r)) (sin(phi) cos(phi) + k' sin(phi))``."""
     s = _state(geometry, phi, collective, rotor_speed, axial_speed, speed_of_sound, options)
-    return s["sin_phi"] - s["k"] - axial_speed / s["omega_r"] * (s["cos_phi"] + s["k_swirl"])
+    return (s["sin_phi"] ** 2 - s["k_sin"]
+            - axial_speed / s["omega_r"] * (s["sin_phi"] * s["cos_phi"] + s["k_swirl_sin"]))
 
 
 def annulus_loads(geometry, phi, collective, rotor_speed, axial_speed, density, speed_of_sound, options):
@@ -133,7 +156,12 @@ def annulus_loads(geometry, phi, collective, rotor_speed, axial_speed, density, 
         W = s["omega_r"]
         induced = s["omega_r"] * phi - axial_speed
     else:
-        W = s["omega_r"] / (s["cos_phi"] + s["k_swirl"])
+        if options.get("swirl_drag", True):
+            # Omega r/(cos(phi) + k'), written so that phi = 0 is finite: there the drag torque
+            # with no mass flow makes the momentum swirl equal Omega r and W zero
+            W = s["omega_r"] * s["sin_phi"] / (s["sin_phi"] * s["cos_phi"] + s["k_swirl_sin"])
+        else:
+            W = s["omega_r"] / (s["cos_phi"] + geometry.local_solidity * s["cl"] / (4.0 * s["F"]))
         induced = W * s["sin_phi"] - axial_speed
     q = 0.5 * density * W**2
     blades = geometry.num_blades
@@ -151,8 +179,14 @@ def reversed_swirl_annuli(phi) -> int:
     return int(np.count_nonzero(np.real(phi) > np.pi / 2.0))
 
 
+def zero_flow_annuli(phi) -> int:
+    """Number of annuli with no flow through them, inflow angle zero to the bisection's
+    resolution (zero thrust in hover; see the module docstring)."""
+    return int(np.count_nonzero(np.abs(np.real(phi)) < 1e-12))
+
+
 def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound, options, iterations: int = 80):
-    """Inflow angle of every annulus by bisection on (0, pi/2] (or (pi/2, pi) inboard of the
+    """Inflow angle of every annulus by bisection on [0, pi/2] (or (pi/2, pi) inboard of the
     radius where Omega r = V, if the residual keeps its sign below 90 deg), polished by Newton steps.
 
     Raises
@@ -164,7 +198,7 @@ def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound,
     # The root lies below 90 deg, except inboard of a propeller in fast axial flight (Omega r < V),
     # where the momentum swirl can exceed Omega r and put it just above: there momentum theory
     # has little meaning, but the loads are small and the solution continuous.
-    low = np.full(geometry.r.shape, 1e-7)
+    low = np.zeros(geometry.r.shape)
     high = np.full(geometry.r.shape, np.pi / 2.0)
     r_low, r_high = residual(geometry, low, *args), residual(geometry, high, *args)
     upper = (np.sign(r_low) == np.sign(r_high)) & (rotor_speed * geometry.r < axial_speed)

@@ -31,6 +31,7 @@ PERFORMANCE = {
 }
 STEP = 1e-30
 LOAD_TOTALS = ("thrust", "torque", "induced_power", "profile_power", "swirl_power")
+KERNEL_OPTIONS = ("tip_loss", "root_loss", "small_angle", "swirl_drag")
 
 
 def _declare_options(comp):
@@ -39,10 +40,13 @@ def _declare_options(comp):
     comp.options.declare("tip_loss", types=bool, default=True, desc="Prandtl tip loss")
     comp.options.declare("root_loss", types=bool, default=False, desc="Prandtl root loss")
     comp.options.declare("small_angle", types=bool, default=False, desc="classical small-angle helicopter BEMT")
+    comp.options.declare("swirl_drag", types=bool, default=True,
+                         desc="the profile drag's torque in the swirl momentum balance (CCBlade's and AeroDyn's "
+                              "default); without, the swirl is that of the lift")
 
 
 def _kernel_options(comp) -> dict:
-    return {key: comp.options[key] for key in ("tip_loss", "root_loss", "small_angle")}
+    return {key: comp.options[key] for key in KERNEL_OPTIONS}
 
 
 class BEMTInflowComp(om.ImplicitComponent):

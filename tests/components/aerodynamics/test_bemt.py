@@ -182,3 +182,66 @@ def test_power_balance():
         shaft = loads["torque"] * speed
         parts = loads["thrust"] * axial + loads["induced_power"] + loads["profile_power"] + loads["swirl_power"]
         assert shaft == pytest.approx(parts, rel=1e-10, abs=1e-9 * shaft.max())
+
+
+CD0 = 0.01
+FLAT = AnalyticAirfoil("flat", lift_slope=5.73, cd0=CD0, compressibility="none")
+
+
+def untwisted_rotor(sigma=0.08, root=0.0):
+    """Constant chord, no twist, a symmetric airfoil of constant profile drag."""
+    chord = SpanwiseDistribution.constant(sigma * np.pi * 5.0 / 4, "m")
+    return RotorSpec("untwisted", 4, 5.0, root * 5.0, 40.0, HubSpec("hingeless"), chord=chord,
+                     twist=SpanwiseDistribution.constant(0.0, "rad"), airfoils=(AirfoilStation(0.0, FLAT),))
+
+
+def test_residual_is_regular_where_the_flow_through_the_annulus_vanishes():
+    """In hover the residual, multiplied through by sin(phi), is sin(phi)^2 - sigma' cn/(4 F): at
+    phi = 0 it is -sigma' cl(theta)/4 and its slope sigma' (a + cd0)/4 (cn = cl cos phi -
+    cd sin phi, F = 1 there), both finite, so an untwisted blade at zero pitch has the root
+    phi = 0: no thrust and no induced flow."""
+    geometry = bemt.geometry_of(untwisted_rotor(), 20)
+    options = dict(tip_loss=True, root_loss=False, small_angle=False)
+    zero = np.zeros(20)
+    assert np.all(bemt.residual(geometry, zero, 0.0, 40.0, 0.0, 1e9, options) == 0.0)
+    h = 1e-30
+    slope = np.imag(bemt.residual(geometry, zero + 1j * h, 0.0, 40.0, 0.0, 1e9, options)) / h
+    assert slope == pytest.approx(geometry.local_solidity * (5.73 + CD0) / 4, rel=1e-12)
+    theta = np.radians(2.0)
+    value = bemt.residual(geometry, zero, theta, 40.0, 0.0, 1e9, options)
+    assert value == pytest.approx(-geometry.local_solidity * 5.73 * theta / 4, rel=1e-12)
+
+
+@pytest.mark.parametrize("small_angle", [False, True])
+def test_zero_collective_hover_has_zero_thrust_and_the_profile_power(small_angle):
+    """Untwisted rotor at zero collective in hover: no thrust, no induced flow, and the power is
+    the profile power, the blade-element integral of the drag int_x0^1 sigma cd0 r^3 dr/2 =
+    sigma cd0/8 (1 - x_0^4) (Johnson, Helicopter Theory, 1980, section 5.6: CP_0 = sigma cd0
+    (1 + 3 mu^2)/8 at mu = 0), with the swirl of the lift only (no swirl without lift) or the
+    classical small-angle form (no swirl at all); within the midpoint rule's -h^2/2 (0.03 % for
+    40 annuli)."""
+    sigma, root = 0.08, 0.1
+    rotor = untwisted_rotor(sigma, root)
+    geometry = bemt.geometry_of(rotor, 40)
+    options = dict(tip_loss=True, root_loss=False, small_angle=small_angle, swirl_drag=False)
+    phi = bemt.solve_inflow(geometry, 0.0, 40.0, 0.0, 1e9, options)
+    values, loads = performance(geometry, phi, 0.0, 40.0, 0.0, 1.225, 1e9, options, sigma)
+    assert bemt.zero_flow_annuli(phi) == 40
+    assert abs(values["CT"]) < 1e-15 and np.all(np.abs(loads["induced_velocity"]) < 1e-20)
+    cp0 = sigma * CD0 / 8 * (1 - root**4)
+    assert values["CP"] == pytest.approx(cp0, rel=5e-4)
+    assert values["profile_power"] == pytest.approx(values["power"], rel=1e-12)
+
+
+def test_zero_collective_hover_with_the_drag_in_the_swirl():
+    """With the profile drag's torque in the swirl momentum balance (CCBlade's and AeroDyn's
+    default), dQ = 4 pi r^3 rho F (V + v) u/r cannot be met by a finite swirl when no air goes
+    through the annulus: the momentum swirl u reaches Omega r and the relative velocity W = 0, so
+    the annulus carries no load (thrust, torque and power zero)."""
+    rotor = untwisted_rotor()
+    geometry = bemt.geometry_of(rotor, 20)
+    options = dict(tip_loss=True, root_loss=False, small_angle=False)
+    phi = bemt.solve_inflow(geometry, 0.0, 40.0, 0.0, 1e9, options)
+    values, loads = performance(geometry, phi, 0.0, 40.0, 0.0, 1.225, 1e9, options, 0.08)
+    assert bemt.zero_flow_annuli(phi) == 20
+    assert np.all(loads["velocity"] < 1e-18 * loads["omega_r"]) and abs(values["power"]) < 1e-20
