@@ -177,6 +177,64 @@ def test_axial_windmill_and_brake_states_have_no_efficiency(capsys):
     assert states == {"31.5": ("brake", True, False), "25": ("windmill", True, True)}
 
 
+UNTWISTED = """\
+kind: rotor
+name: untwisted
+num_blades: 4
+radius: 5.0
+root_cutout: {value: 0.1, units: R}
+rotor_speed: 40.0
+chord: 0.3
+twist: 0
+airfoil: {type: analytic, lift_slope: 5.73, cd0: 0.01, compressibility: none}
+hub: {type: hingeless, hinge_offset: {value: 0.05, units: R}}
+blade:
+  uniform: {EI_flap: 6.7e4, EI_lag: 1.7e5, GJ: 3.8e4, mass_per_length: 6.46, polar_inertia_per_length: 0.13}
+"""
+
+
+def untwisted_profile_power():
+    """sigma cd0/8 (1 - x_0^4) rho A (Omega R)^3: the profile power of the untwisted rotor, the
+    only power at zero thrust in hover (Johnson, Helicopter Theory, 1980, section 5.6)."""
+    sigma = 4 * 0.3 / (np.pi * 5.0)
+    return sigma * 0.01 / 8 * (1 - 0.1**4) * 1.225 * np.pi * 5.0**2 * 200.0**3
+
+
+def test_hover_at_zero_collective_is_the_zero_thrust_state(capsys, write_yaml):
+    """An untwisted rotor at zero collective in hover has no thrust and no flow through the disk.
+    Without the profile drag in the swirl (or in the classical small-angle form) its power is
+    the profile power alone; with it (the default), the swirl of no mass flow takes up the whole
+    blade speed and the annuli carry no load, as the JSON's ``zero_flow_annuli`` and the table
+    say."""
+    path = str(write_yaml(UNTWISTED))
+    for options in (["--no-swirl-drag"], ["--small-angle"]):
+        assert main(["hover", path, "--collective", "0", "--json", *options]) == 0
+        report = json.loads(capsys.readouterr().out)
+        assert abs(report["CT"]) < 1e-15 and report["induced_power"] == pytest.approx(0.0, abs=1e-12)
+        assert report["zero_flow_annuli"] == 40 and report["flow_state"] == "thrusting"
+        assert report["power"] == pytest.approx(untwisted_profile_power(), rel=5e-4)
+        assert report["profile_power"] == pytest.approx(report["power"], rel=1e-12)
+    assert main(["hover", path, "--collective", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["swirl_drag"] and report["zero_flow_annuli"] == 40 and abs(report["power"]) < 1e-20
+    assert main(["hover", path, "--collective", "0"]) == 0
+    assert "40 annuli have no flow through them" in capsys.readouterr().out
+
+
+def test_trim_and_stability_at_zero_collective_in_hover(capsys, write_yaml):
+    """``trim`` and ``stability`` at zero collective in hover: converged, zero thrust and inflow,
+    the profile power alone (10 annuli: the midpoint rule's -h^2/2 is -0.4 %)."""
+    path = str(write_yaml(UNTWISTED))
+    assert main(["trim", path, "--speed", "0", "--collective", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["converged"] and abs(report["CT"]) < 1e-14
+    assert all(abs(value) < 1e-10 for value in report["inflow_states"].values())
+    assert report["power"] == pytest.approx(untwisted_profile_power(), rel=5e-3)
+    assert main(["stability", path, "--speed", "0", "--collective", "0", "--modes", "4", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["converged"] and abs(report["CT"]) < 1e-14 and report["stable"]
+
+
 def test_performance_bad_input():
     result = run("hover", "murugan2005_initial_box", "--thrust", "100")
     assert result.returncode == 2 and "no built-in rotor" in result.stderr
