@@ -41,7 +41,8 @@ FLIGHT = {"--rpm": plausible(200, 700), "--rotor-speed": plausible(20, 120), "--
           "--json": None}
 PERFORMANCE = {**FLIGHT, "--thrust": plausible(100, 60000), "--ct-sigma": plausible(0.01, 0.15),
                "--cp-sigma": plausible(0.001, 0.02), "--collective": plausible(-5, 30), "--root-loss": None,
-               "--small-angle": None, "--radial": counts(2, 30), "--solidity": plausible(0.03, 0.2)}
+               "--small-angle": None, "--no-swirl-drag": None, "--radial": counts(2, 30),
+               "--solidity": plausible(0.03, 0.2)}
 TRIM = {**FLIGHT, "--climb-angle": plausible(-10, 10), "--thrust": plausible(100, 60000),
         "--ct-sigma": plausible(0.02, 0.12), "--collective": plausible(-2, 15), "--shaft-angle": plausible(-10, 10),
         "--free-rotor-speed": None, "--trim-moments": None,

@@ -143,7 +143,7 @@ def test_zero_collective_untwisted_rotor_in_hover_trims_to_zero_thrust(rotors, i
     by the mass-flow parameters, stay regular as the thrust vanishes."""
     spec = rotors["untwisted"]
     problem, group = trim_command(spec, "--collective", "0", "--radial", "40", "--inflow", inflow)
-    converged, message = solve(problem)
+    converged, message, _ = solve(problem, spec)
     assert converged, message
     assert abs(problem.get_val("CT")[0]) < 1e-14
     assert np.all(np.abs([problem.get_val(name)[0] for name in ("inflow_0", "inflow_sin", "inflow_cos")]) < 1e-10)
@@ -159,7 +159,7 @@ def test_negative_collective_mirrors_the_positive_one_in_hover(rotors):
     results = []
     for collective in ("2", "-2"):
         problem, _ = trim_command(spec, "--collective", collective)
-        converged, message = solve(problem)
+        converged, message, _ = solve(problem, spec)
         assert converged, message
         results.append([problem.get_val(name)[0] for name in ("thrust", "inflow_0", "power")])
     (thrust, induced, power), (thrust_down, induced_down, power_down) = results
@@ -178,7 +178,7 @@ def test_hover_collective_of_blade_element_momentum_theory(rotors, ct_sigma):
     spec = rotors["untwisted"]
     problem, _ = trim_command(spec, "--ct-sigma", repr(ct_sigma), "--radial", "20", "--no-tip-loss",
                               "--inflow", "uniform")
-    converged, message = solve(problem)
+    converged, message, _ = solve(problem, spec)
     assert converged, message
     ct = ct_sigma * spec.solidity()
     expected = 6.0 * ct_sigma / LIFT_SLOPE + 1.5 * np.sqrt(ct / 2.0)
@@ -211,7 +211,7 @@ def sweep(spec, ct_sigma, advance_ratios):
     results = []
     for mu in advance_ratios:
         problem.set_val("flight_speed", mu * spec.tip_speed)
-        converged, message = solve(problem)
+        converged, message, _ = solve(problem, spec)
         results.append((converged, message, degrees(problem, "collective"), problem.get_val("CT_sigma")[0]))
     return results
 
@@ -265,7 +265,7 @@ def test_stability_about_the_zero_thrust_hover_trim(rotors):
     spec = rotors["untwisted"]
     args = build_parser().parse_args(["stability", spec.source, "--speed", "0", "--collective", "0", "--modes", "4"])
     problem, group, *_ = setup_rotor_trim(args, spec, unsteady=True, stability=True)
-    converged, message = solve(problem)
+    converged, message, _ = solve(problem, spec)
     assert converged, message
     assert abs(problem.get_val("CT")[0]) < 1e-14
     assert np.all(problem.get_val("real_part_per_rev") < 0.0)
