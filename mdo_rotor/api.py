@@ -42,13 +42,13 @@ from .specs import (
     load,
     load_with_info,
 )
-from .study_output import StudyOutput, study_output
+from .study_output import StudyOutput, json_ready, study_output
 
 __all__ = [
     "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
     "central_composite_design", "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver",
     "expected_improvement", "fit_recorded_cases", "fit_response_surface", "FlightCondition", "FloquetStabilityComp",
-    "global_criterion", "GRGDriver", "HubLoadIndexComp", "isa", "IsotropicMaterial", "ks_envelope",
+    "global_criterion", "GRGDriver", "HubLoadIndexComp", "isa", "IsotropicMaterial", "json_ready", "ks_envelope",
     "laminate_design_problem", "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective",
     "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec",
     "run_global_criterion", "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate",

@@ -7,7 +7,7 @@ import numpy as np
 from ..components.dynamics.fan_plot import PLOT_FORMATS, plot_fan
 from ..components.dynamics.modes import rigid_blade_frequencies, rotor_modes
 from ..specs import DefinitionError, load
-from .options import COLLECTIVE, output_file, real, rotor_speed_from, whole
+from .options import COLLECTIVE, flag_error, output_file, real, rotor_speed_from, whole
 from .output import print_json
 
 NON_NEGATIVE = real(0.0, what="non-negative (0: the blade at rest)")
@@ -69,7 +69,7 @@ def run(args) -> int:
         try:
             plot_fan(rotor, plot, num_modes=args.n_modes, num_elements=args.elements, collective=collective)
         except OSError as error:
-            raise DefinitionError("command line", "--plot", f"cannot write '{plot}' ({error.strerror or error})") from None
+            raise flag_error("--plot", f"cannot write '{plot}' ({error.strerror or error})") from None
         report["plot"] = str(plot)
     if args.json:
         print_json(report)

@@ -53,12 +53,10 @@ def real(lower: float | None = None, upper: float | None = None, *, units: str =
         if below or above:
             if what:
                 bound = what
-            elif lower is not None and upper is not None:
-                bound = f"{'above' if lower_open else 'at least'} {_shown(lower, units)} and at most {_shown(upper, units)}"
-            elif lower is not None:
-                bound = f"{'above' if lower_open else 'at least'} {_shown(lower, units)}"
             else:
-                bound = f"at most {_shown(upper, units)}"
+                parts = [f"{'above' if lower_open else 'at least'} {_shown(lower, units)}"] if lower is not None else []
+                parts += [f"at most {_shown(upper, units)}"] if upper is not None else []
+                bound = " and ".join(parts)
             raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
         return value
 

@@ -143,7 +143,7 @@ def run(args) -> int:
     if not converged:
         print(f"  NOT CONVERGED: {message}")
         return status
-    rows = [("collective", None if report["collective_rad"] is None else np.degrees(report["collective_rad"]), "deg"), ("thrust", report["thrust"], "N"),
+    rows = [("collective", np.degrees(report["collective_rad"]), "deg"), ("thrust", report["thrust"], "N"),
             ("torque", report["torque"], "N*m"), ("power", report["power"], "W"),
             ("induced power", report["induced_power"], "W"), ("profile power", report["profile_power"], "W"),
             ("swirl power", report["swirl_power"], "W"),

@@ -182,7 +182,8 @@ class _Loader:
             text = data.decode("utf-8")
         except UnicodeDecodeError as error:
             line = data[: error.start].count(b"\n") + 1
-            raise DefinitionError(shown, "", f"is not UTF-8 text (byte {data[error.start]:#04x} at line {line})") from None
+            reason = f"is not UTF-8 text (byte {data[error.start]:#04x} at line {line})"
+            raise DefinitionError(shown, "", reason) from None
         return self._parse_text(text, shown, path.resolve().parent, kind, identity=str(path.resolve()))
 
     # ------------------------------------------------------------------------- parsing
@@ -201,7 +202,8 @@ class _Loader:
         except (ValueError, TypeError, OverflowError) as error:     # a scalar the YAML constructors cannot take
             raise DefinitionError(source, "", f"not valid YAML: {' '.join(str(error).split())}") from None
         except RecursionError:
-            raise DefinitionError(source, "", f"is nested too deeply (more than {MAX_DEPTH} levels) to be a definition") from None
+            reason = f"is nested too deeply (more than {MAX_DEPTH} levels) to be a definition"
+            raise DefinitionError(source, "", reason) from None
         depth_problem = _structure_problem(document)
         if depth_problem:
             raise DefinitionError(source, "", depth_problem)
@@ -236,7 +238,8 @@ class _Loader:
                 path = Path(raw) if Path(raw).is_absolute() else base / raw
                 problem = file_problem(path)
                 if problem:
-                    raise fields.error(key, f"the {kind} file '{raw}' " + problem.replace("no such file", "does not exist"))
+                    problem = problem.replace("no such file", "does not exist")
+                    raise fields.error(key, f"the {kind} file '{raw}' {problem}")
                 spec = self.load_file(path, raw, None)
                 if spec.kind != kind:
                     raise fields.error(key, f"'{raw}' defines {_with_article(spec.kind)}, not {_with_article(kind)}")

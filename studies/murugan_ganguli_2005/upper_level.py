@@ -73,6 +73,7 @@ from mdo_rotor.components.trim.load_index_comp import HubLoadIndexComp, load_ind
 from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
 from mdo_rotor.optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from mdo_rotor.specs import load
+from mdo_rotor.study_output import json_ready
 
 
 VEHICLE = "murugan2005_helicopter"
@@ -364,7 +365,7 @@ def verify(design, quick: bool = False) -> dict:
         result["baseline"] = baseline
         result["change_percent"] = {name: percent_change(result["responses"][name], baseline[name])
                                     for name in RESPONSES}
-    return _jsonable(result)
+    return json_ready(result)
 
 
 # -- design of experiments and response surfaces ----------------------------------------------
@@ -394,7 +395,7 @@ def run_doe(space, quick: bool = False, recorder_path=None) -> dict:
     seconds = time.perf_counter() - started
     problem.cleanup()
     cases = read_doe(path, space)
-    return _jsonable({"space": space.name, "recorder_path": str(path), "quick": bool(quick), "cases": cases,
+    return json_ready({"space": space.name, "recorder_path": str(path), "quick": bool(quick), "cases": cases,
                       "num_failed": sum(not case["success"] for case in cases), "seconds": seconds})
 
 
@@ -451,7 +452,7 @@ def fit_surfaces(doe, space=None) -> dict:
                           "loo_residuals": stats.loo_residuals.tolist(),
                           "unit_leverage_cases": [fit.used_cases[i] for i in stats.unit_leverage_cases]}
     names = fit[RESPONSES[0]].coefficient_names
-    return _jsonable({"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in
+    return json_ready({"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in
                                                                enumerate(DESIGN_VARIABLES)],
                       "coefficient_names": names, "surfaces": surfaces, "used_cases": list(fit.used_cases),
                       "skipped_cases": [{"name": c.name, "reason": c.reason} for c in fit.skipped_cases]})
@@ -534,7 +535,7 @@ def _optimum_report(problem_name: str, space: DesignSpace, rs: dict, search: dic
               "starts": [{k: run[k] for k in ("start", "coded", "objective", "violation")} for run in search["runs"]]}
     if verify_design:
         result["verified"] = verify(design, quick)
-    return _jsonable(result)
+    return json_ready(result)
 
 
 def _checked_space(surfaces, expected: str) -> DesignSpace:
@@ -629,7 +630,7 @@ def robustness(design, quick: bool = False, perturbation: float = ROBUSTNESS_PER
             if delta is not None:
                 changes.append(delta)
         rows.append(row)
-    return _jsonable({"design": dict(zip(DESIGN_VARIABLES, center.tolist())), "perturbation": perturbation,
+    return json_ready({"design": dict(zip(DESIGN_VARIABLES, center.tolist())), "perturbation": perturbation,
                       "J_v": at_design, "J_v_change_percent": change, "rows": rows,
                       "mean_change_percent": float(np.mean(changes)) if changes else None})
 
@@ -671,29 +672,12 @@ def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0
         for label, entry in PAPER_OPTIMA.items()})
     seconds["total"] = time.perf_counter() - started
     results["seconds"] = seconds
-    return _jsonable(results)
+    return json_ready(results)
 
 
 def ccd_points() -> list:
     """The 25 coded points in run order (factorial, axial at +-2, centre)."""
     return central_composite_design(len(DESIGN_VARIABLES), alpha=CCD_ALPHA, center_points=1).tolist()
-
-
-def _jsonable(value):
-    """Plain Python values: numpy scalars and arrays to floats and lists, NaN and inf to None."""
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        return float(value) if math.isfinite(value) else None
-    return value
 
 
 __all__ = ["BASELINE", "DESIGN_VARIABLES", "DesignSpace", "HubLoadIndexComp", "PAPER_FREQUENCIES", "PAPER_OPTIMA",

@@ -65,7 +65,8 @@ REQUIRED = {"axial": {"--speed": plausible(0, 150)}, "trim": {"--speed": plausib
             "stability": {"--speed": plausible(0, 90)}}
 TARGET_FLAGS = {"hover": ("--thrust", "--ct-sigma", "--cp-sigma", "--collective"),
                 "axial": ("--thrust", "--ct-sigma", "--cp-sigma", "--collective"),
-                "trim": ("--ct-sigma", "--thrust", "--collective"), "stability": ("--ct-sigma", "--thrust", "--collective")}
+                "trim": ("--ct-sigma", "--thrust", "--collective"),
+                "stability": ("--ct-sigma", "--thrust", "--collective")}
 # Small discretizations unless the case picks its own, so that each trim takes about a second.
 SMALL = {"--modes": "2", "--radial": "4", "--elements": "3", "--n-modes": "3"}
 

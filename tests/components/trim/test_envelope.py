@@ -29,7 +29,8 @@ def margins_problem(rotor, vehicle=None, **values):
 
 def test_default_limits_are_documented_and_no_wider_than_30_deg():
     limits = load("murugan2005_rotor").control_limits
-    assert (limits.collective_min, limits.collective_max, limits.cyclic) == pytest.approx((-10 * DEG, 30 * DEG, 25 * DEG))
+    defaults = (limits.collective_min, limits.collective_max, limits.cyclic)
+    assert defaults == pytest.approx((-10 * DEG, 30 * DEG, 25 * DEG))
     assert max(abs(limits.collective_min), limits.collective_max, limits.cyclic) <= 30 * DEG
     assert load("murugan2005_helicopter").attitude_limits == AttitudeLimits(20 * DEG, 20 * DEG, 30 * DEG)
 
