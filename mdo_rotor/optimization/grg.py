@@ -20,8 +20,12 @@ with a restoration after each, cutting the step when a restoration fails, until 
 stops improving. Inequality constraints become equalities with slack variables
 (``g - s = 0``, Eqs. 3.13-3.14; each slack is an independent variable and takes one more
 dependent) or enter an exterior penalty ``F + r_p sum max(0, g)^2`` (Eqs. 3.15-3.16) raised by
-continuation. It stops when the reduced gradient, the step or the objective change falls below
-its tolerance.
+continuation; the exterior penalty's optimum lies outside by about ``1/r_p``, so once the
+continuation has found which inequalities the optimum violates (the same ones at two successive
+``r_p``), those get slack variables and the iteration goes on with them exactly satisfied (the
+slack restoration). It stops when the reduced gradient, the step or the objective change falls below
+its tolerance, and reports success only when the final point satisfies every constraint within
+``feasibility_tol``.
 
 Units: design variables in their own (driver) units, unscaled; objective and constraints in the
 driver's scaled units (``ref``/``ref0`` of ``add_objective``/``add_constraint``), so that the
@@ -36,6 +40,8 @@ import numpy as np
 import openmdao.api as om
 import scipy.linalg
 from openmdao.core.driver import Driver, RecordingDebugging
+
+from .feasibility import infeasibility_message
 
 
 @dataclass
@@ -75,8 +81,12 @@ class GRGDriver(Driver):
     Options (see ``_declare_options``): the partition (``dependent``: design-variable names or
     ``(name, index)`` pairs, one per equality constraint and slack; None chooses them by
     column-pivoted QR of the constraint Jacobian), ``inequality`` (``"penalty"`` or
-    ``"slack"``), the radii of convergence, the line-search step, the restoration settings and
-    the three termination tolerances.
+    ``"slack"``), the penalty continuation and its slack restoration, the radii of convergence, the
+    line-search step, the Newton settings and the termination tolerances.
+
+    Success (``driver.result.success``) means a termination test held and the final point
+    satisfies every constraint within ``feasibility_tol`` (scaled); otherwise ``message`` says
+    why it stopped and, when infeasible, names the largest violation and its constraint.
 
     After ``run_driver``: ``history`` (one dict per accepted iterate: ``iteration``,
     ``objective`` (unscaled), ``independents``, ``dependents`` (label -> value), ``delta``
@@ -109,6 +119,9 @@ class GRGDriver(Driver):
         declare("penalty", types=float, default=10.0, lower=0.0, desc="initial penalty weight r_p")
         declare("penalty_growth", types=float, default=10.0, lower=1.0, desc="r_p factor per continuation")
         declare("penalty_increases", types=int, default=6, lower=0, desc="continuations of r_p at most")
+        declare("slack_restoration", types=bool, default=True,
+                desc="penalty: when two successive r_p leave the same inequalities violated, or after the last "
+                     "continuation, give those slack variables (g + s = 0, s >= 0) and iterate on")
         declare("radius", types=dict, default={},
                 desc="radius of convergence per independent design variable (its units; scalar or per entry); "
                      "default: a fifth of its span")
@@ -127,7 +140,8 @@ class GRGDriver(Driver):
         declare("jacobian_reuse", types=int, default=1, lower=1,
                 desc="restoration Newton iterations per Jacobian J_D")
         declare("feasibility_tol", types=float, default=1e-8, lower=0.0,
-                desc="largest scaled equality residual of a trimmed point")
+                desc="largest scaled constraint violation: equality residual of every trimmed point, "
+                     "inequality excess of a successful result")
         declare("gradient_tol", types=float, default=1e-6, lower=0.0,
                 desc="stop when every span-scaled reduced-gradient component is below this (objective units)")
         declare("step_tol", types=float, default=1e-8, lower=0.0,
@@ -175,9 +189,22 @@ class GRGDriver(Driver):
                 bound = scaled(meta[kind])
                 self._inequalities += [(name, k, kind, float(bound[k])) for k in range(size)
                                        if abs(physical[k]) < 1e29]
-        if self.options["inequality"] == "slack":
-            for j in range(len(self._inequalities)):
-                self._entries.append(_Entry("slack", j, 0.0, np.inf, slack_of=j))
+        self._n_design = len(self._entries)
+        self._use_slacks(range(len(self._inequalities)) if self.options["inequality"] == "slack" else [])
+
+    def _use_slacks(self, rows):
+        """Give the inequalities ``rows`` slack variables (entries after the design entries): their
+        equalities ``g + s = 0`` join the constraints, the others stay in the penalty."""
+        self._slacked = np.array(sorted(rows), dtype=int)
+        self._penalized = np.ones(len(self._inequalities), dtype=bool)
+        self._penalized[self._slacked] = False
+        self._entries = self._entries[: self._n_design] + [_Entry("slack", int(j), 0.0, np.inf, slack_of=int(j))
+                                                           for j in self._slacked]
+
+    def _slack_start(self, x, inequality):
+        """``x`` with each slack at its inequality's margin ``max(-g, 0)``."""
+        x = np.concatenate([x[: self._n_design], np.maximum(-inequality[self._slacked], 0.0)])
+        return x
 
     def _scale_setup(self):
         """Scalers of the responses (scaled = (physical + adder) * scaler) and of the design
@@ -198,7 +225,7 @@ class GRGDriver(Driver):
 
     @property
     def _design_entries(self):
-        return [e for e in self._entries if e.slack_of is None]
+        return self._entries[: self._n_design]
 
     def _set_x(self, x):
         values = self.get_design_var_values(driver_scaling=False)
@@ -229,13 +256,13 @@ class GRGDriver(Driver):
         residual = [float(np.atleast_1d(cons[name])[k]) - target for name, k, _, target in self._equalities]
         inequality = np.array([_violation_form(float(np.atleast_1d(cons[name])[k]), kind, bound)
                                for name, k, kind, bound in self._inequalities])
-        if self.options["inequality"] == "slack":
-            slacks = x[len(self._design_entries):]
-            residual += list(inequality + slacks)               # g + s = 0 with g <= 0 feasible, s >= 0
+        if self._slacked.size:
+            slacks = x[self._n_design:]
+            residual += list(inequality[self._slacked] + slacks)    # g + s = 0 with g <= 0 feasible, s >= 0
         point = _Point(x.copy(), objective, np.array(residual), inequality)
         point.merit = objective
         if self.options["inequality"] == "penalty" and inequality.size:
-            point.merit += self._penalty * float(np.sum(np.maximum(inequality, 0.0) ** 2))
+            point.merit += self._penalty * float(np.sum(np.maximum(inequality[self._penalized], 0.0) ** 2))
         if not (np.isfinite(point.merit) and np.all(np.isfinite(point.residual))):
             raise RestorationFailure("non-finite objective or constraint")
         return point
@@ -286,12 +313,12 @@ class GRGDriver(Driver):
 
     def _with_slack_rows(self, J):
         """Append the slack equalities' rows (g + s = 0: the inequality rows plus identity in s)."""
-        if self.options["inequality"] != "slack" or not self._inequalities:
+        if not self._slacked.size:
             return J
-        n_eq, n_in = len(self._equalities), len(self._inequalities)
+        n_eq = len(self._equalities)
         ineq = J[1 + n_eq:]
-        slack = ineq.copy()
-        slack[:, len(self._design_entries):] = np.eye(n_in)
+        slack = ineq[self._slacked].copy()
+        slack[:, self._n_design:] = np.eye(self._slacked.size)
         return np.vstack([J[: 1 + n_eq], slack, ineq])
 
     def _objective_name(self):
@@ -307,17 +334,35 @@ class GRGDriver(Driver):
         if n_h == 0:
             return np.array([], dtype=int)
         chosen = self.options["dependent"]
-        if chosen is not None:
-            return self._user_partition(chosen, n_h)
+        if chosen is None:
+            return self._complete_partition(J_h, x, np.array([], dtype=int))
+        restored = self._slacked.size if self.options["inequality"] == "penalty" else 0
+        given = self._user_partition(chosen, n_h - restored)
+        return given if restored == 0 else self._complete_partition(J_h, x, given)
+
+    def _complete_partition(self, J_h, x, given):
+        """``given`` dependents and as many more as the equalities need: the columns of the
+        span-scaled Jacobian, projected off the span of the ``given`` ones, that a column-pivoted
+        QR picks first, preferring variables off their bounds and never a slack."""
+        n_h, missing = J_h.shape[0], J_h.shape[0] - given.size
         spans = np.array([_span(e, x[i]) for i, e in enumerate(self._entries)])
         scaled = J_h * spans[None, :]
+        design = np.array([e.slack_of is None for e in self._entries])
+        design[given] = False
         at_bound = np.array([min(x[i] - e.lower, e.upper - x[i]) <= 1e-9 * spans[i] for i, e in enumerate(self._entries)])
-        eligible = np.array([e.slack_of is None for e in self._entries]) & ~at_bound
-        if eligible.sum() < n_h:
-            eligible = np.array([e.slack_of is None for e in self._entries])
+        eligible = design & ~at_bound
+        if eligible.sum() < missing:
+            eligible = design
+        if eligible.sum() < missing:
+            raise RestorationFailure(f"{n_h} equalities (slack equalities included) need {n_h} dependent variables; "
+                                     f"there are {self._n_design} design variables")
         columns = np.nonzero(eligible)[0]
-        _, _, pivots = scipy.linalg.qr(scaled[:, columns], pivoting=True, mode="economic")
-        return np.sort(columns[pivots[:n_h]])
+        candidates = scaled[:, columns]
+        if given.size:
+            basis, _ = np.linalg.qr(scaled[:, given])
+            candidates = candidates - basis @ (basis.T @ candidates)
+        _, _, pivots = scipy.linalg.qr(candidates, pivoting=True, mode="economic")
+        return np.sort(np.concatenate([given, columns[pivots[:missing]]]))
 
     def _conditioning(self, J_h, dependent, x):
         """Smallest singular value of the span-scaled J_D of a partition."""
@@ -345,7 +390,7 @@ class GRGDriver(Driver):
     def _restore(self, x, dependent):
         """Newton-Raphson on the dependent entries of ``x`` (Eq. 3.12) until the equalities hold;
         raises RestorationFailure."""
-        n_eq_rows = len(self._equalities) + (len(self._inequalities) if self.options["inequality"] == "slack" else 0)
+        n_eq_rows = len(self._equalities) + self._slacked.size
         x = x.copy()
         point = self._evaluate(x)
         J_D = None
@@ -375,7 +420,6 @@ class GRGDriver(Driver):
         """A feasible start when the dependents alone cannot reach one: minimum-norm Newton
         steps ``dx = -J_h^+ h`` on every design entry (span-scaled, bounds kept)."""
         x = point.x.copy()
-        n_design = len(self._design_entries)
         lower = np.array([e.lower for e in self._entries])
         upper = np.array([e.upper for e in self._entries])
         for _ in range(self.options["newton_maxiter"]):
@@ -383,7 +427,6 @@ class GRGDriver(Driver):
                 return x
             spans = np.array([_span(e, x[i]) for i, e in enumerate(self._entries)])
             J_h = self._jacobian(point)[1: 1 + len(point.residual)]
-            J_h[:, n_design:] *= 0.0 if self.options["inequality"] != "slack" else 1.0
             step = -spans * (np.linalg.pinv(J_h * spans[None, :]) @ point.residual)
             x = np.clip(x + step, lower, upper)
             point = self._evaluate(x)
@@ -400,7 +443,7 @@ class GRGDriver(Driver):
         grad = J[0].copy()
         if self.options["inequality"] == "penalty" and self._inequalities:
             ineq = J[1 + n_eq_rows:]
-            grad += 2.0 * self._penalty * (np.maximum(point.inequality, 0.0) @ ineq)
+            grad += 2.0 * self._penalty * ((np.maximum(point.inequality, 0.0) * self._penalized) @ ineq)
         independent = np.setdiff1d(np.arange(len(self._entries)), dependent)
         if n_eq_rows == 0:
             return grad[independent], independent, J
@@ -419,8 +462,8 @@ class GRGDriver(Driver):
         ``{label: d(scaled objective)/d(independent)}`` (per unit of the variable)."""
         x = self._current_x()
         point = self._evaluate(x)
-        if self.options["inequality"] == "slack" and self._inequalities:
-            x[len(self._design_entries):] = np.maximum(-point.inequality, 0.0)
+        if self._slacked.size:
+            x = self._slack_start(x, point.inequality)
             point = self._evaluate(x)
         J_h = self._jacobian(point)[1: 1 + len(point.residual)]
         dependent = self._partition(J_h, x)
@@ -441,14 +484,14 @@ class GRGDriver(Driver):
         self._check_for_missing_objective()
         if not self._designvars:
             raise RuntimeError(f"{self.msginfo}: the problem has no design variables")
+        self._use_slacks(range(len(self._inequalities)) if self.options["inequality"] == "slack" else [])
         x = self._current_x()
-        x[: len(self._design_entries)] = np.clip(x[: len(self._design_entries)],
-                                                 [e.lower for e in self._design_entries],
-                                                 [e.upper for e in self._design_entries])
+        x[: self._n_design] = np.clip(x[: self._n_design], [e.lower for e in self._design_entries],
+                                      [e.upper for e in self._design_entries])
         try:
             first = self._evaluate(x)
-            if self.options["inequality"] == "slack":           # start the slacks where the inequalities are
-                x[len(self._design_entries):] = np.maximum(-first.inequality, 0.0)
+            if self._slacked.size:                              # start the slacks where the inequalities are
+                x = self._slack_start(x, first.inequality)
                 first = self._evaluate(x)
             J_h = self._jacobian(first)[1: 1 + len(first.residual)]
             dependent = self._partition(J_h, x)
@@ -467,21 +510,77 @@ class GRGDriver(Driver):
             return True
         self._accept(point, dependent, delta=None)
         failed = self._iterate(point, dependent)
-        if self.options["inequality"] == "penalty" and self._inequalities:
-            for _ in range(self.options["penalty_increases"]):
-                last = self._last_point
-                if np.max(np.maximum(last.inequality, 0.0), initial=0.0) <= self.options["feasibility_tol"] * 10:
-                    break
-                self._penalty *= self.options["penalty_growth"]
-                last = self._evaluate(last.x)
-                failed = self._iterate(last, self._last_dependent)
+        if not failed and self.options["inequality"] == "penalty" and self._inequalities:
+            failed = self._continue_penalty()
         self._finish()
+        infeasible = infeasibility_message(self, self.options["feasibility_tol"])
+        if infeasible is not None:                              # success only at a feasible point
+            failed = True
+            self.message = f"{self.message}; {infeasible}" if self.message else infeasible
         self.result.exit_status = "FAIL" if failed else "SUCCESS"
         return failed
+
+    def _violated(self, point):
+        """Indices of the inequalities that ``point`` violates by more than ``feasibility_tol``."""
+        return frozenset(int(j) for j in np.nonzero(point.inequality > self.options["feasibility_tol"])[0])
+
+    def _inequality_label(self, j):
+        name, k, kind, _ = self._inequalities[j]
+        size = self._cons[name]["size"]
+        return f"{name}{'' if size == 1 else f'[{k}]'} ({kind})"
+
+    def _continue_penalty(self):
+        """Exterior-penalty continuation (Eq. 3.16): while the last point violates an inequality,
+        ``r_p`` grows by ``penalty_growth`` and the iteration restarts there, at most
+        ``penalty_increases`` times. With ``slack_restoration``, as soon as two successive ``r_p`` leave
+        the same inequalities violated (the active set is found; more continuation would only
+        shrink their ``1/r_p`` excess on an ever worse-conditioned merit), or after the last
+        continuation, those inequalities get slacks. Returns the failure flag."""
+        previous, increases = None, 0
+        while True:
+            violated = self._violated(self._last_point)
+            if not violated:
+                return False
+            if self.options["slack_restoration"] and violated == previous:
+                break
+            if increases == self.options["penalty_increases"]:
+                break
+            self._penalty *= self.options["penalty_growth"]
+            increases += 1
+            previous = violated
+            if self._iterate(self._evaluate(self._last_point.x), self._last_dependent):
+                return True
+        if not self.options["slack_restoration"]:
+            return False                                        # the final check reports the violation
+        return self._restore_inequalities(violated)
+
+    def _restore_inequalities(self, violated):
+        """Slack variables for the ``violated`` inequalities (Eqs. 3.13-3.14; more dependents,
+        chosen as in the automatic partition), a Newton restoration onto them from the last point
+        and the iteration from there; repeated while the result violates another inequality,
+        which then gets a slack too. Returns the failure flag."""
+        while violated:
+            self._use_slacks(set(int(j) for j in self._slacked) | violated)
+            labels = ", ".join(self._inequality_label(j) for j in self._slacked)
+            last = self._last_point
+            x = self._slack_start(last.x, last.inequality)
+            try:
+                start = self._evaluate(x)
+                dependent = self._partition(self._jacobian(start)[1: 1 + len(start.residual)], x)
+                point = self._restore(x, dependent)
+            except (RestorationFailure, np.linalg.LinAlgError) as failure:
+                self.message = f"restoration of the inequalities {labels} with slack variables failed: {failure}"
+                return True
+            self._accept(point, dependent, delta=last.merit - point.merit)
+            if self._iterate(point, dependent):
+                return True
+            violated = self._violated(self._last_point) - set(int(j) for j in self._slacked)
+        return False
 
     def _iterate(self, point, dependent):
         """Line searches from ``point`` until a termination test holds. Returns the failure flag."""
         previous_gradient, previous_direction = None, None
+        self._line_scale = 1.0                  # a new merit (r_p, slacks): the full step again
         while True:
             try:
                 grad, independent, J = self._reduced_gradient(point, dependent)
