@@ -26,7 +26,8 @@ Each cycle ``k``, at the design ``x_k``:
    (an elastic step);
 5. one exact analysis at the candidate, accepted when it lowers the merit ``f + mu v`` (``v`` the
    largest constraint violation, ``mu`` at least twice the sum of the approximate problem's
-   Lagrange multipliers, never decreasing: an exact penalty) by at least 1 % of the decrease the
+   Lagrange multipliers and twice the rate at which a step trades objective for feasibility,
+   predicted or realised, never decreasing: an exact penalty) by at least 1 % of the decrease the
    approximations predicted. A rejected candidate, or a failed analysis (``AnalysisError`` or
    non-finite values), shrinks every move limit by ``move_limit_shrink`` and step 4 repeats from
    ``x_k`` with the same approximations: no derivatives are spent on it and no number of a
@@ -56,6 +57,8 @@ Convergence, tested at each cycle's point (documented in docs/theory/optimizatio
 - no acceptable design exists from a feasible design within the smallest move limits.
 
 ``maxiter`` cycles or ``max_analyses`` analyses end the run unconverged (``success`` False).
+``success`` needs convergence and every constraint within ``feasibility_tol`` at the final design,
+read from the model; an infeasible end names the largest violation in ``message``.
 
 Units: design variables, objective and constraints are in driver scaling (``units``, ``ref``/
 ``ref0``/``scaler``/``adder`` of ``add_design_var``, ``add_objective``, ``add_constraint``), as
@@ -78,9 +81,11 @@ from openmdao.core.driver import Driver, RecordingDebugging
 from scipy.optimize import Bounds, linprog, lsq_linear, minimize
 
 from . import approximations
+from .feasibility import infeasibility_message
 
 _UNBOUNDED = 1.0e29          # |bound| at or beyond this is no bound (OpenMDAO's INF_BOUND is 1e30)
 _ACCEPTANCE = 0.01           # accepted: actual merit decrease >= this fraction of the predicted one
+_REALIZED = 0.5              # a fall in violation at least this fraction of the predicted one prices the merit's mu
 _NO_MOVE = 1e-9              # a step below this fraction of every box width does not move
 
 
@@ -473,6 +478,14 @@ class SAODriver(Driver):
         self._penalty = mu
 
     def _acceptable(self, candidate, current, step):
+        """The merit test. A candidate that delivers at least half the fall in violation that the
+        approximations predicted, at a cost in objective, first raises ``mu`` to twice that
+        actual rate: the approximations can miss the objective's curvature (at a stationary
+        point of the objective a linear one predicts no cost at all), and a merit that prices
+        feasibility at nothing refuses every step towards it."""
+        gain, cost = current.violation - candidate.violation, candidate.objective - current.objective
+        if gain > 0.0 and cost > 0.0 and gain >= _REALIZED * (current.violation - step.violation):
+            self._penalty = max(self._penalty, 2.0 * cost / gain)
         mu = self._penalty
         merit = current.objective + mu * current.violation
         actual = merit - (candidate.objective + mu * candidate.violation)
@@ -548,7 +561,11 @@ class SAODriver(Driver):
                 raise RuntimeError(f"{self.msginfo}: the analysis failed at the final design, which had been "
                                    f"analysed before ({failure})")
         self.result.iter_count = len(self.history) - 1          # cycles completed
-        return not (self.converged and current.violation <= opts["feasibility_tol"])
+        infeasible = infeasibility_message(self, opts["feasibility_tol"])
+        if infeasible is not None:                              # success only at a feasible design
+            self.converged = False
+            self.message = f"{self.message}; {infeasible}" if self.message else infeasible
+        return not (self.converged and infeasible is None and current.violation <= opts["feasibility_tol"])
 
     def _search(self, current, gradients, previous, move):
         """Approximate problems from ``current``, shrinking the move limits, until a candidate is

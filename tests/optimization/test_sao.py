@@ -3,6 +3,8 @@ with published or closed-form optima; the two-point exponential approximation's 
 the driver; bounds, scaling and units; the move-limit schedule; history and recording; failed
 analyses and bad input."""
 
+import re
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -207,6 +209,63 @@ def test_linear_program_in_one_cycle():
     assert [problem.get_val("x")[0], problem.get_val("y")[0]] == pytest.approx([1.6, 1.2], abs=1e-9)
     assert problem.driver.history[-1]["analyses"] == 2
     assert "KKT" in problem.driver.message
+
+
+def quadratic_with_inequalities(driver, start=(2.0, 1.0), upper_on_sum=None):
+    """min f = x1^2 + x2^2 over -10 <= x1, x2 <= 10 subject to g = x1 + x2 >= 1 (and, with
+    ``upper_on_sum``, h = x1 + x2 <= upper_on_sum)."""
+    constraints = {"g": {"lower": 1.0}}
+    if upper_on_sum is not None:
+        constraints["h"] = {"upper": upper_on_sum}
+    return exec_problem(["f = x1**2 + x2**2", "g = x1 + x2", "h = x1 + x2"],
+                        {name: {"lower": -10.0, "upper": 10.0} for name in ("x1", "x2")}, "f", constraints,
+                        {"x1": start[0], "x2": start[1]}, driver)
+
+
+def reported_violation(message, constraint):
+    """The scaled violation that a failure message reports for ``constraint``."""
+    match = re.search(rf"constraint '{constraint}' [<>=]+ \S+ violated by (\S+) \(scaled", message)
+    assert match, message
+    return float(match.group(1))
+
+
+@pytest.mark.parametrize("start", [(2.0, 1.0), (0.0, 0.0)])
+def test_active_inequality_optimum_is_feasible(start):
+    """min x1^2 + x2^2 s.t. x1 + x2 >= 1. KKT: 2 x_i = mu, x1 + x2 = 1, so x1 = x2 = 1/2, mu = 1
+    (active), f = 1/2. The seed's exponent bounds make the approximations of x_i^2 linear, so the
+    run ends at the smallest move limits, 1e-3 max(|x|, 0.1) = 5e-4 per variable, and along the
+    constraint f rises only as 2 d^2: the design to 1e-3, the objective to 1e-6. The origin is the
+    objective's stationary point, where the linear approximation sees no cost in moving to the
+    constraint (the merit must still price feasibility)."""
+    problem = quadratic_with_inequalities(SAODriver(), start)
+    result = problem.run_driver()
+    assert result.success, problem.driver.message
+    assert problem.get_val("g")[0] >= 1.0 - problem.driver.options["feasibility_tol"]
+    assert problem.get_val("f")[0] == pytest.approx(0.5, abs=1e-6)
+    assert [problem.get_val("x1")[0], problem.get_val("x2")[0]] == pytest.approx([0.5, 0.5], abs=1e-3)
+
+
+def test_active_inequality_optimum_with_exact_two_point_approximation():
+    """With exponent bounds that admit 2, the two-point exponential approximation of x_i^2 is
+    exact (Eq. 32 with p = 2 is x_i^2 itself) and the run ends at the KKT point (1/2, 1/2)."""
+    problem = quadratic_with_inequalities(SAODriver(exponent_bounds=(-1.0, 2.0)))
+    assert problem.run_driver().success, problem.driver.message
+    assert "KKT" in problem.driver.message
+    assert [problem.get_val("x1")[0], problem.get_val("x2")[0]] == pytest.approx([0.5, 0.5], abs=1e-8)
+    assert problem.get_val("g")[0] >= 1.0 - problem.driver.options["feasibility_tol"]
+
+
+def test_infeasible_inequalities_report_the_least_violation():
+    """x1 + x2 >= 1 and x1 + x2 <= 0.5 exclude each other; the largest violation
+    max(1 - s, s - 0.5) of s = x1 + x2 is least, 0.25, at s = 0.75, where the elastic steps end.
+    The run fails and names the violated constraint and the violation."""
+    problem = quadratic_with_inequalities(SAODriver(), upper_on_sum=0.5)
+    result = problem.run_driver()
+    message = problem.driver.message
+    assert not result.success and not problem.driver.converged
+    assert problem.get_val("g")[0] == pytest.approx(0.75, abs=1e-6)
+    largest = re.search(r"infeasible: constraint '(\w)'", message).group(1)
+    assert reported_violation(message, largest) == pytest.approx(0.25, rel=1e-2)
 
 
 # -- the two-point exponential approximation inside the driver ---------------------------------------
@@ -485,9 +544,12 @@ def test_max_analyses_stops_unconverged():
 
 
 def test_maxiter_stops_unconverged():
+    """Two cycles from HS 71's start end short of sum x^2 = 40; the message says so."""
     problem = hs71(SAODriver(maxiter=2))
     result = problem.run_driver()
-    assert not result.success and problem.driver.message == "2 cycles"
+    message = problem.driver.message
+    assert not result.success and message.startswith("2 cycles; infeasible: constraint 'squares' == 40 violated by")
+    assert reported_violation(message, "squares") == pytest.approx(abs(problem.get_val("squares")[0] - 40.0), rel=1e-2)
     assert len(problem.driver.history) == 3           # cycle 0 and the points of two cycles
 
 
