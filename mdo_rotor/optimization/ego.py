@@ -57,6 +57,7 @@ from scipy.stats import norm
 from smt.sampling_methods import LHS
 
 from ..components.surrogates.smt_adapter import SMTSurrogate, build_smt_model, single_threaded_blas
+from .feasibility import infeasibility_message
 
 CITATIONS = """@article{Jones_1998_EGO,
   author = {Jones, Donald R. and Schonlau, Matthias and Welch, William J.},
@@ -312,12 +313,13 @@ class EGODriver(Driver):
 
     Design variables need finite, distinct bounds; one objective; inequality constraints (one- or
     two-sided) enter through their probability of feasibility, equality constraints are refused.
-    After ``run_driver`` the model is left at the best point and ``driver.history`` (``EGOHistory``)
-    holds every evaluation (point, objective, criterion, best so far) and the leave-one-out
-    validation of the final kriging. Recorders attached to the driver get every true run, named
-    ``EGODriver_<phase>``; a failed run has ``success = 0`` and its traceback in ``msg``, a
-    successful one ``msg = "best_objective=<f>"`` (best so far, model units), preceded by
-    ``"expected_improvement=<a>; "`` for an infill.
+    After ``run_driver`` the model is left at the best feasible point (success) or, failing one,
+    at the run of least largest violation, which ``driver.message`` then names; ``driver.history``
+    (``EGOHistory``) holds every evaluation (point, objective, criterion, best so far) and the
+    leave-one-out validation of the final kriging. Recorders attached to the driver get every
+    true run, named ``EGODriver_<phase>``; a failed run has ``success = 0`` and its traceback in
+    ``msg``, a successful one ``msg = "best_objective=<f>"`` (best so far, model units), preceded
+    by ``"expected_improvement=<a>; "`` for an infill.
     """
 
     def __init__(self, **kwargs):
@@ -329,6 +331,7 @@ class EGODriver(Driver):
             self.supports[key] = value
         self.supports._read_only = True
         self.history = EGOHistory()
+        self.message = ""
         self.cite = CITATIONS
         self._case_metadata = create_local_meta("EGODriver")
 
@@ -386,10 +389,14 @@ class EGODriver(Driver):
                                    "remove it from the design variables")
 
     def run(self):
-        """Run EGO and the polish; returns True (failure) if no successful feasible point was found."""
+        """Run EGO and the polish; returns True (failure) when too few runs succeeded to fit, or
+        unless the model is left at a successful run that satisfies every constraint within
+        ``constraint_tol``. ``message``: why EGO stopped and, without a feasible run, the least
+        infeasible run's largest violation."""
         self.result.reset()
         self.iter_count = 0
         self.history = EGOHistory()
+        self.message = ""
         self._thetas, self._num_fits = {}, 0
         self._check_for_missing_objective()
         if not self._designvars:
@@ -406,15 +413,25 @@ class EGODriver(Driver):
         lhs = LHS(xlimits=np.tile([0.0, 1.0], (num_dims, 1)), criterion=options["lhs_criterion"], seed=options["seed"])
         for u in lhs(n_initial):
             self._evaluate(u, "initial")
-        if self._explore(rng, num_dims) and options["polish"]:
+        explored = self._explore(rng, num_dims)
+        if explored and options["polish"]:
             for start in self._polish_starts():
                 self._polish(start.unit_x)
         best = self.history.best
-        if best is not None and self.history.evaluations[-1] is not best:
-            self._move_to(best.unit_x)                         # leave the model at the best point
+        succeeded = [entry for entry in self.history.evaluations if entry.success]
+        self.message = self.history.stop_reason
+        kept = best
+        if best is None and succeeded:                          # the least infeasible run, for the report
+            kept = min(succeeded, key=lambda entry: self._largest_violation(entry.driver_constraints))
+            self.message += f"; no feasible run among {len(succeeded)} successful ones"
+        if kept is not None and self.history.evaluations[-1] is not kept:
+            self._move_to(kept.unit_x)                          # leave the model there
             self._run_solve_nonlinear()
+        infeasible = infeasibility_message(self, options["constraint_tol"]) if kept is not None else None
+        if infeasible is not None:                             # success only at a feasible point
+            self.message += f"; {infeasible}"
         self.result.exit_status = self.history.stop_reason
-        return best is None
+        return not explored or best is None or infeasible is not None
 
     # -- EGO loop -----------------------------------------------------------------------------------
 
@@ -630,6 +647,9 @@ class EGODriver(Driver):
 
     def _violation(self, g) -> float:
         return float(np.sum(np.maximum(g - self._con_upper, 0.0) + np.maximum(self._con_lower - g, 0.0)))
+
+    def _largest_violation(self, g) -> float:
+        return float(np.max(np.maximum(g - self._con_upper, self._con_lower - g), initial=0.0))
 
     def _move_to(self, u):
         self._vectors["design_var"].set_data(self._lower + np.asarray(u) * (self._upper - self._lower),

@@ -297,6 +297,55 @@ def test_constrained_optimum_by_probability_of_feasibility():
     assert any(not entry.feasible for entry in history.evaluations)          # the constraint was exercised
 
 
+def quadratic_with_inequalities(upper_on_sum=None):
+    """min f = x1^2 + x2^2 on [-10, 10]^2 subject to g = x1 + x2 >= 1 (and, with ``upper_on_sum``,
+    h = x1 + x2 <= upper_on_sum), on a small budget: the polish, not the kriging, finds the optimum."""
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("c", om.ExecComp(["f = x1**2 + x2**2", "g = x1 + x2", "h = x1 + x2"]),
+                                promotes=["*"])
+    for name in ("x1", "x2"):
+        problem.model.add_design_var(name, lower=-10.0, upper=10.0)
+    problem.model.add_objective("f")
+    problem.model.add_constraint("g", lower=1.0)
+    if upper_on_sum is not None:
+        problem.model.add_constraint("h", upper=upper_on_sum)
+    problem.driver = EGODriver(seed=0, n_initial=6, max_infill=2, n_ei_starts=1, n_ei_candidates=200, validate=False)
+    problem.setup()
+    return problem
+
+
+@pytest.mark.filterwarnings("ignore:.*Coloring was deactivated")
+def test_active_inequality_optimum_is_feasible():
+    """min x1^2 + x2^2 s.t. x1 + x2 >= 1. KKT: 2 x_i = mu, x1 + x2 = 1, so x1 = x2 = 1/2, mu = 1
+    (active), f = 1/2. The best sampled point is feasible; the polish reaches the optimum on the
+    constraint, within the driver's constraint tolerance."""
+    problem = quadratic_with_inequalities()
+    result = problem.run_driver()
+    assert result.success, problem.driver.message
+    assert problem.driver.history.surrogate_best.feasible
+    assert [problem.get_val("x1")[0], problem.get_val("x2")[0]] == pytest.approx([0.5, 0.5], abs=1e-6)
+    assert problem.get_val("f")[0] == pytest.approx(0.5, abs=1e-6)
+    assert problem.get_val("g")[0] >= 1.0 - problem.driver.options["constraint_tol"]
+
+
+@pytest.mark.filterwarnings("ignore:.*Coloring was deactivated")
+def test_infeasible_inequalities_report_the_least_violation():
+    """x1 + x2 >= 1 and x1 + x2 <= 0.5 exclude each other: at any point one of them is violated
+    by at least (1 - 0.5)/2 = 0.25. No run is feasible; the run fails, the model is left at the
+    run of least largest violation, and the message names the constraint and the violation."""
+    problem = quadratic_with_inequalities(upper_on_sum=0.5)
+    result = problem.run_driver()
+    message = problem.driver.message
+    assert not result.success and result.exit_status == "FAIL"
+    assert problem.driver.history.best is None and "no feasible run" in message
+    match = re.search(r"infeasible: constraint '(\w)' [<>=]+ \S+ violated by (\S+) \(scaled", message)
+    assert match, message
+    violation = float(match.group(2))
+    assert violation >= 0.25
+    s = problem.get_val("g")[0]
+    assert violation == pytest.approx(max(1.0 - s, s - 0.5), rel=1e-2)
+
+
 def test_failed_runs_are_recorded_and_avoided(tmp_path):
     """Runs raising AnalysisError (x < 0.1) are recorded with success = 0 and their message, left out of the fits
     (a success-indicator kriging steers the infill away), and the Forrester minimum -6.02074 at x = 0.75725
@@ -315,6 +364,17 @@ def test_failed_runs_are_recorded_and_avoided(tmp_path):
     assert history.surrogate_best.objective - FORRESTER_MIN < 0.01
     assert history.best.objective == pytest.approx(FORRESTER_MIN, abs=1e-5)
     assert history.best.x["x"][0] == pytest.approx(FORRESTER_ARGMIN, abs=1e-4)
+
+
+def test_too_few_successful_runs_to_fit_is_a_failure():
+    """Runs fail above x = 1/3, so exactly one of a Latin hypercube of 3 points on [0, 1] (one
+    in each third) succeeds, fewer than the 2 a 1-D kriging needs: the run stops and fails, even
+    with a successful (unconstrained, so feasible) run in hand."""
+    problem = forrester_problem(seed=0, fail_above=1.0 / 3.0, n_initial=3)
+    result = problem.run_driver()
+    assert problem.driver.history.num_failed == 2 and problem.driver.history.best is not None
+    assert not result.success
+    assert problem.driver.message.startswith("too few successful evaluations: 1 of 3")
 
 
 def test_polish_restarts_in_a_box_excluding_a_failed_run():
