@@ -557,10 +557,15 @@ class GRGDriver(Driver):
     def _restore_inequalities(self, violated):
         """Slack variables for the ``violated`` inequalities (Eqs. 3.13-3.14; more dependents,
         chosen as in the automatic partition), a Newton restoration onto them from the last point
-        and the iteration from there; repeated while the result violates another inequality,
-        which then gets a slack too. Returns the failure flag."""
-        while violated:
-            self._use_slacks(set(int(j) for j in self._slacked) | violated)
+        and the iteration from there. Then the set is updated and the iteration goes on while it
+        changes: an inequality the result violates gets a slack too, and one whose slack ended
+        above ``feasibility_tol`` (inactive there) returns to the penalty, which is zero while it
+        holds; at most ``2 m + 1`` sets for ``m`` inequalities. Returns the failure flag."""
+        tol = self.options["feasibility_tol"]
+        slacked, released = set(), set()
+        for _ in range(2 * len(self._inequalities) + 1):
+            slacked = (slacked - released) | violated
+            self._use_slacks(slacked)
             labels = ", ".join(self._inequality_label(j) for j in self._slacked)
             last = self._last_point
             x = self._slack_start(last.x, last.inequality)
@@ -571,10 +576,17 @@ class GRGDriver(Driver):
             except (RestorationFailure, np.linalg.LinAlgError) as failure:
                 self.message = f"restoration of the inequalities {labels} with slack variables failed: {failure}"
                 return True
-            self._accept(point, dependent, delta=last.merit - point.merit)
+            if np.array_equal(point.x[: self._n_design], last.x[: self._n_design]):
+                self._last_point, self._last_dependent = point, dependent       # only slacks released
+            else:
+                self._accept(point, dependent, delta=last.merit - point.merit)
             if self._iterate(point, dependent):
                 return True
-            violated = self._violated(self._last_point) - set(int(j) for j in self._slacked)
+            last = self._last_point
+            violated = self._violated(last) - slacked
+            released = {int(j) for j, value in zip(self._slacked, last.x[self._n_design:]) if value > tol}
+            if not violated and not released:
+                break
         return False
 
     def _iterate(self, point, dependent):

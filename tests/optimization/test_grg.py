@@ -171,6 +171,32 @@ def test_restoration_adds_dependents_to_a_given_partition():
     assert "x3" in dependents and len(dependents) == 2
 
 
+def test_restoration_of_an_inequality_inactive_at_the_optimum():
+    """min (x1 - 2)^2 + (x2 - 2)^2 s.t. x1 + x2 <= 2 and x1 <= 1.02, from the origin. KKT with
+    the first active: x1 = x2 = 1, f = 2, and x1 = 1 < 1.02 leaves the second inactive. The
+    r_p = 10 penalty optimum violates both (its stationarity, 21 x1 + 10 x2 = 32.2 and
+    10 x1 + 11 x2 = 22, gives (1.0244, 1.0687)), so without continuation both get slacks: the
+    restoration puts the point on both limits, (1.02, 0.98), and the iteration moves the second
+    slack off zero, to 1.02 - 1 = 0.02 at the optimum, where that inequality returns to the
+    penalty."""
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("c", om.ExecComp(["f = (x1 - 2)**2 + (x2 - 2)**2", "g = x1 + x2", "q = x1"]),
+                                promotes=["*"])
+    for name in ("x1", "x2"):
+        problem.model.add_design_var(name, lower=-10.0, upper=10.0)
+    problem.model.add_objective("f")
+    problem.model.add_constraint("g", upper=2.0)
+    problem.model.add_constraint("q", upper=1.02)
+    problem.driver = GRGDriver(penalty_increases=0)
+    problem.setup()
+    assert problem.run_driver().success, problem.driver.message
+    assert [problem.get_val("x1")[0], problem.get_val("x2")[0]] == pytest.approx([1.0, 1.0], abs=1e-6)
+    assert problem.get_val("f")[0] == pytest.approx(2.0, abs=1e-6)
+    restored = [row for row in problem.driver.history if "slack[1]" in row["independents"]]
+    assert restored[0]["dependents"] == pytest.approx({"x1": 1.02, "x2": 0.98}, abs=1e-8)
+    assert restored[-1]["independents"]["slack[1]"] == pytest.approx(0.02, abs=1e-6)
+
+
 def quadratic_with_inequalities(upper_on_sum=None, **options):
     """min f = x1^2 + x2^2 over -10 <= x1, x2 <= 10 subject to g = x1 + x2 >= 1 (and, with
     ``upper_on_sum``, h = x1 + x2 <= upper_on_sum), from (2, 1)."""
