@@ -9,7 +9,7 @@ nested (trimmed by Newton inside every evaluation) and all at once, with model-e
 counts.
 
 Run from the repository root: ``.venv/bin/python studies/schank2008_optimal_trim/run.py
-[--quick] [--out DIR]`` (about eight minutes; ``--quick`` runs the hover cases on a coarser rotor
+[--quick] [--out DIR]`` (about fifteen minutes; ``--quick`` runs the hover cases on a coarser rotor
 model in about a minute). Prints the tables in Markdown (docs/validation/optimal_trim.md) and
 writes ``results.json`` and every driver's recorded iterations (``cases/*.sql``) to ``--out``.
 """

@@ -55,7 +55,7 @@ def test_failed_start_is_reported_not_raised(study):
 
 @pytest.mark.slow
 def test_full_study(study):
-    """Every case of the study on the full model (about eight minutes). Thesis Tables 6-8 and 11:
+    """Every case of the study on the full model (about fifteen minutes). Thesis Tables 6-8 and 11:
     the same forward-flight optimum, 875-876 hp near 128-134 ft/s and 35.8-36.2 rad/s, from every
     start, with the blade-loading limit inactive there; about 40 % below the hover power."""
     results = {r["label"]: r for r in study.cases(load(study.VEHICLE), quick=False)}
