@@ -18,9 +18,9 @@ clipped component-wise to each variable's radius of convergence (the largest ste
 restoration still converges, thesis Fig. 9), and the line search takes successive finite steps
 with a restoration after each, cutting the step when a restoration fails, until the objective
 stops improving. Inequality constraints become equalities with slack variables
-(``g - s = 0``, Eqs. 3.13-3.14; each slack is an independent variable and takes one more
-dependent) or enter an exterior penalty ``F + r_p sum max(0, g)^2`` (Eqs. 3.15-3.16) raised by
-continuation; the exterior penalty's optimum lies outside by about ``1/r_p``, so once the
+(``g + s = 0`` with ``s >= 0``, ``g <= 0`` the feasible side, Eqs. 3.13-3.14; each slack is an
+independent variable and takes one more dependent) or enter an exterior penalty
+``F + r_p sum max(0, g)^2`` (Eqs. 3.15-3.16) raised by continuation; the exterior penalty's optimum lies outside by about ``1/r_p``, so once the
 continuation has found which inequalities the optimum violates (the same ones at two successive
 ``r_p``), those get slack variables and the iteration goes on with them exactly satisfied (the
 slack restoration). It stops when the reduced gradient, the step or the objective change falls below
@@ -628,7 +628,11 @@ class GRGDriver(Driver):
             step = self._clipped_step(direction * spans, spans, independent)
             best = self._line_search(point, dependent, independent, step)
             if best is None:
-                self.message = "line search found no descent (step below tolerance)"
+                # the step test of the thesis' three: say how far from stationary the point is
+                largest = np.max(np.abs(scaled_gradient[free]), initial=0.0)
+                self.message = (f"line search found no descent (step below tolerance); the largest span-scaled "
+                                f"reduced-gradient component is {largest:.3g} (gradient_tol "
+                                f"{self.options['gradient_tol']:.3g})")
                 return False
             delta = point.merit - best.merit
             moved = np.abs(best.x[independent] - point.x[independent]) / spans
