@@ -20,12 +20,12 @@ with a restoration after each, cutting the step when a restoration fails, until 
 stops improving. Inequality constraints become equalities with slack variables
 (``g + s = 0`` with ``s >= 0``, ``g <= 0`` the feasible side, Eqs. 3.13-3.14; each slack is an
 independent variable and takes one more dependent) or enter an exterior penalty
-``F + r_p sum max(0, g)^2`` (Eqs. 3.15-3.16) raised by continuation; the exterior penalty's optimum lies outside by about ``1/r_p``, so once the
-continuation has found which inequalities the optimum violates (the same ones at two successive
-``r_p``), those get slack variables and the iteration goes on with them exactly satisfied (the
-slack restoration). It stops when the reduced gradient, the step or the objective change falls below
-its tolerance, and reports success only when the final point satisfies every constraint within
-``feasibility_tol``.
+``F + r_p sum max(0, g)^2`` (Eqs. 3.15-3.16) raised by continuation; the exterior penalty's
+optimum lies outside by about ``1/r_p``, so once the continuation has found which inequalities
+the optimum violates (the same ones at two successive ``r_p``), those get slack variables and
+the iteration goes on with them exactly satisfied (the slack restoration). It stops when the
+reduced gradient, the step or the objective change falls below its tolerance, and reports
+success only when the final point satisfies every constraint within ``feasibility_tol``.
 
 Units: design variables in their own (driver) units, unscaled; objective and constraints in the
 driver's scaled units (``ref``/``ref0`` of ``add_objective``/``add_constraint``), so that the
