@@ -16,12 +16,9 @@ from pathlib import Path
 
 from . import __version__
 from .commands import catalog, modes, performance, section, stability, study, trim
-from .commands.options import OneLineParser
+from .commands.options import EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_NOT_CONVERGED, OneLineParser
 from .specs import DefinitionError
 
-EXIT_NOT_CONVERGED = 1      # the analysis did not converge, ended outside its envelope, or failed
-EXIT_BAD_INPUT = 2
-EXIT_INTERRUPTED = 130      # Ctrl-C, the shell's convention
 VERBS = (catalog, section, modes, performance, trim, stability, study)
 
 

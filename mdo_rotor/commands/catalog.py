@@ -7,9 +7,9 @@ import sys
 
 from .. import data as builtin_data
 from ..specs import KINDS, DefinitionError, load_with_info
+from .options import EXIT_BAD_INPUT
 from .study import available_studies
 
-EXIT_BAD_INPUT = 2
 PLURALS = dict(builtin_data.FOLDERS)
 
 

@@ -16,6 +16,10 @@ from pathlib import Path
 from ..specs import DefinitionError
 
 COMMAND_LINE = "command line"
+# Exit statuses, one rule for every verb (docs/command_line.md)
+EXIT_NOT_CONVERGED = 1      # the analysis did not converge, ended outside its envelope, or failed
+EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130      # Ctrl-C, the shell's convention
 MAX_TIP_SPEED = 400.0        # m/s, the rotor file's own limit (specs/rotor.py)
 MAX_COLLECTIVE_DEG = 60.0
 

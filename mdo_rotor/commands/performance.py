@@ -9,11 +9,10 @@ from ..atmosphere import isa
 from ..components.aerodynamics import bemt
 from ..models.rotor_performance import RotorPerformanceGroup
 from ..specs import DefinitionError, load
-from .options import COLLECTIVE, CT_SIGMA, POSITIVE, flag_error, real, rotor_speed_from, whole
+from .options import COLLECTIVE, CT_SIGMA, EXIT_NOT_CONVERGED, POSITIVE, flag_error, real, rotor_speed_from, whole
 from .output import print_json
 
 MAX_ANNULI = 1000
-EXIT_NOT_CONVERGED = 1
 
 # (trim target, flag, units, help, argparse type in hover, in axial flight)
 TRIMS = (("thrust", "--thrust", "N", "target thrust (N)", POSITIVE, real()),

@@ -12,12 +12,19 @@ from ..components.trim.rotor_loads_comp import PERFORMANCE
 from ..models.trimmed_rotor import TrimmedRotorGroup
 from ..models.trimmed_vehicle import TrimmedVehicleGroup
 from ..specs import DefinitionError, VehicleSpec, load
-from .options import COLLECTIVE, CT_SIGMA, flag_error, real, reject_given, whole
+from .options import COLLECTIVE, CT_SIGMA, EXIT_NOT_CONVERGED, flag_error, real, reject_given, whole
 from .output import print_json
 from .performance import add_flight_arguments, check_flight_speed, flight_state
 
 LOADS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
-EXIT_NOT_CONVERGED = 1
+# Discretization limits, keeping the dense Newton Jacobian of the coupled trim (about
+# (azimuths x modes)^2 entries) to a size that fits in memory.
+MAX_MODES = 40
+MAX_ELEMENTS = 100
+MAX_ANNULI = 100
+MAX_AZIMUTH = 360
+DEFAULT_SHAFT_ANGLE = 0.0      # deg, when --shaft-angle is not given
+DEFAULT_CLIMB_ANGLE = 0.0      # deg, when --climb-angle is not given
 
 
 def register(verbs) -> None:
@@ -26,14 +33,6 @@ def register(verbs) -> None:
     add_trim_arguments(parser)
     parser.add_argument("--unsteady", action="store_true", help="attached-flow unsteady aerodynamics (lag states)")
     parser.set_defaults(run=run)
-
-
-MAX_MODES = 40
-MAX_ELEMENTS = 100
-MAX_ANNULI = 100
-MAX_AZIMUTH = 360
-DEFAULT_SHAFT_ANGLE = 0.0
-DEFAULT_CLIMB_ANGLE = 0.0
 
 
 def add_trim_arguments(parser) -> None:
