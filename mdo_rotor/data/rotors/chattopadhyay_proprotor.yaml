@@ -16,8 +16,7 @@ assumptions:
   hub.hinge_offset: "rigid hub: the elastic blade is clamped at the root station"
   airfoil: "not given; NACA 64-series analytic polar"
   control_limits: "not given; the 400 kt cruise needs about 62 deg at 0.75R (the inflow angle
-    atan(V / 0.75 Omega R) = 61.5 deg at 375 rpm), so the collective travels to 70 deg, as
-    proprotors' do"
+    atan(V / 0.75 Omega R) = 61.5 deg at 375 rpm): the collective is taken to travel to 70 deg"
 num_blades: 3
 radius: {value: 12.5, units: ft}
 root_cutout: {value: 0.0365, units: R}
