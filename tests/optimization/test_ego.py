@@ -15,6 +15,8 @@ from mdo_rotor.components.surrogates.smt_adapter import SMTSurrogate
 from mdo_rotor.optimization.ego import (EGODriver, InfillCriterion, expected_improvement, leave_one_out_errors,
                                         probability_of_feasibility)
 
+from active_inequality import quadratic_with_inequalities, reported_violation
+
 BRANIN = "y = (x2 - 5.1/(4*pi**2)*x1**2 + 5/pi*x1 - 6)**2 + 10*(1 - 1/(8*pi))*cos(x1) + 10"
 # Branin-Hoo on [-5, 10] x [0, 15]: three global minima f* = 0.397887 (Dixon & Szego, Towards Global Optimisation 2,
 # North-Holland 1978; also a test case of Jones, Schonlau & Welch, J. Global Optim. 13, 1998). Exactly 5/(4 pi): at
@@ -297,21 +299,9 @@ def test_constrained_optimum_by_probability_of_feasibility():
     assert any(not entry.feasible for entry in history.evaluations)          # the constraint was exercised
 
 
-def quadratic_with_inequalities(upper_on_sum=None):
-    """min f = x1^2 + x2^2 on [-10, 10]^2 subject to g = x1 + x2 >= 1 (and, with ``upper_on_sum``,
-    h = x1 + x2 <= upper_on_sum), on a small budget: the polish, not the kriging, finds the optimum."""
-    problem = om.Problem(reports=False)
-    problem.model.add_subsystem("c", om.ExecComp(["f = x1**2 + x2**2", "g = x1 + x2", "h = x1 + x2"]),
-                                promotes=["*"])
-    for name in ("x1", "x2"):
-        problem.model.add_design_var(name, lower=-10.0, upper=10.0)
-    problem.model.add_objective("f")
-    problem.model.add_constraint("g", lower=1.0)
-    if upper_on_sum is not None:
-        problem.model.add_constraint("h", upper=upper_on_sum)
-    problem.driver = EGODriver(seed=0, n_initial=6, max_infill=2, n_ei_starts=1, n_ei_candidates=200, validate=False)
-    problem.setup()
-    return problem
+def small_budget_ego():
+    """A small budget: on the active-inequality problem the polish, not the kriging, finds the optimum."""
+    return EGODriver(seed=0, n_initial=6, max_infill=2, n_ei_starts=1, n_ei_candidates=200, validate=False)
 
 
 @pytest.mark.filterwarnings("ignore:.*Coloring was deactivated")
@@ -319,7 +309,7 @@ def test_active_inequality_optimum_is_feasible():
     """min x1^2 + x2^2 s.t. x1 + x2 >= 1. KKT: 2 x_i = mu, x1 + x2 = 1, so x1 = x2 = 1/2, mu = 1
     (active), f = 1/2. The best sampled point is feasible; the polish reaches the optimum on the
     constraint, within the driver's constraint tolerance."""
-    problem = quadratic_with_inequalities()
+    problem = quadratic_with_inequalities(small_budget_ego())
     result = problem.run_driver()
     assert result.success, problem.driver.message
     assert problem.driver.history.surrogate_best.feasible
@@ -333,14 +323,12 @@ def test_infeasible_inequalities_report_the_least_violation():
     """x1 + x2 >= 1 and x1 + x2 <= 0.5 exclude each other: at any point one of them is violated
     by at least (1 - 0.5)/2 = 0.25. No run is feasible; the run fails, the model is left at the
     run of least largest violation, and the message names the constraint and the violation."""
-    problem = quadratic_with_inequalities(upper_on_sum=0.5)
+    problem = quadratic_with_inequalities(small_budget_ego(), upper_on_sum=0.5)
     result = problem.run_driver()
     message = problem.driver.message
     assert not result.success and result.exit_status == "FAIL"
     assert problem.driver.history.best is None and "no feasible run" in message
-    match = re.search(r"infeasible: constraint '(\w)' [<>=]+ \S+ violated by (\S+) \(scaled", message)
-    assert match, message
-    violation = float(match.group(2))
+    violation = reported_violation(message)
     assert violation >= 0.25
     s = problem.get_val("g")[0]
     assert violation == pytest.approx(max(1.0 - s, s - 0.5), rel=1e-2)

@@ -5,13 +5,14 @@ Programming Codes, Lecture Notes in Economics and Mathematical Systems 187, Spri
 (problems 6, 7, 27, 28, 39, 48).
 """
 
-import re
 
 import numpy as np
 import openmdao.api as om
 import pytest
 
 from mdo_rotor.api import GRGDriver
+
+from active_inequality import quadratic_with_inequalities, reported_violation
 
 # ExecComp's automatic partial coloring finds nothing to gain on these tiny problems.
 pytestmark = pytest.mark.filterwarnings("ignore:.*Coloring was deactivated")
@@ -197,39 +198,13 @@ def test_restoration_of_an_inequality_inactive_at_the_optimum():
     assert restored[-1]["independents"]["slack[1]"] == pytest.approx(0.02, abs=1e-6)
 
 
-def quadratic_with_inequalities(upper_on_sum=None, **options):
-    """min f = x1^2 + x2^2 over -10 <= x1, x2 <= 10 subject to g = x1 + x2 >= 1 (and, with
-    ``upper_on_sum``, h = x1 + x2 <= upper_on_sum), from (2, 1)."""
-    problem = om.Problem(reports=False)
-    problem.model.add_subsystem("c", om.ExecComp(["f = x1**2 + x2**2", "g = x1 + x2", "h = x1 + x2"]),
-                                promotes=["*"])
-    for name in ("x1", "x2"):
-        problem.model.add_design_var(name, lower=-10.0, upper=10.0)
-    problem.model.add_objective("f")
-    problem.model.add_constraint("g", lower=1.0)
-    if upper_on_sum is not None:
-        problem.model.add_constraint("h", upper=upper_on_sum)
-    problem.driver = GRGDriver(**options)
-    problem.setup()
-    problem.set_val("x1", 2.0)
-    problem.set_val("x2", 1.0)
-    return problem
-
-
-def reported_violation(message, constraint):
-    """The scaled violation that a failure message reports for ``constraint``."""
-    match = re.search(rf"constraint '{constraint}' [<>=]+ \S+ violated by (\S+) \(scaled", message)
-    assert match, message
-    return float(match.group(1))
-
-
 @pytest.mark.parametrize("inequality", ["penalty", "slack"])
 def test_active_inequality_optimum_is_feasible(inequality):
     """min x1^2 + x2^2 s.t. x1 + x2 >= 1, default options. KKT: 2 x_i = mu, x1 + x2 = 1, so
     x1 = x2 = 1/2, mu = 1 > 0 (active), f = 1/2. The exterior penalty alone stops short, at
     x_i = r/(1 + 2 r) (from d/dx [x1^2 + x2^2 + r (1 - x1 - x2)^2] = 0: 0.4975 at r = 100); the
     restoration must reach the constraint and the optimum on it."""
-    problem = quadratic_with_inequalities(inequality=inequality)
+    problem = quadratic_with_inequalities(GRGDriver(inequality=inequality))
     result = problem.run_driver()
     assert result.success and result.exit_status == "SUCCESS", problem.driver.message
     assert [problem.get_val("x1")[0], problem.get_val("x2")[0]] == pytest.approx([0.5, 0.5], abs=1e-6)
@@ -241,7 +216,7 @@ def test_penalty_without_restoration_reports_the_violation():
     """No continuation and no restoration: the run ends near the r = 10 penalty optimum,
     x_i = r/(1 + 2 r) = 10/21, where x1 + x2 >= 1 is violated by 1/(1 + 2 r) = 1/21: a failure
     that names the constraint and its violation."""
-    problem = quadratic_with_inequalities(penalty_increases=0, slack_restoration=False)
+    problem = quadratic_with_inequalities(GRGDriver(penalty_increases=0, slack_restoration=False))
     result = problem.run_driver()
     message = problem.driver.message
     assert not result.success and result.exit_status == "FAIL"
@@ -254,13 +229,12 @@ def test_infeasible_inequalities_report_failure():
     """x1 + x2 >= 1 and x1 + x2 <= 0.5 exclude each other: whatever the point, one of them is
     violated by at least (1 - 0.5)/2 = 0.25. The restoration cannot hold both (singular
     Jacobian), and the run fails naming the largest violation."""
-    problem = quadratic_with_inequalities(upper_on_sum=0.5)
+    problem = quadratic_with_inequalities(GRGDriver(), upper_on_sum=0.5)
     result = problem.run_driver()
     message = problem.driver.message
     assert not result.success and result.exit_status == "FAIL"
     assert "restoration of the inequalities g (lower), h (upper)" in message
-    largest = re.search(r"infeasible: constraint '(\w)'", message).group(1)
-    assert reported_violation(message, largest) >= 0.25
+    assert reported_violation(message) >= 0.25
 
 
 def test_history_table_and_recording(tmp_path):

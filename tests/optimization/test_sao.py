@@ -3,7 +3,6 @@ with published or closed-form optima; the two-point exponential approximation's 
 the driver; bounds, scaling and units; the move-limit schedule; history and recording; failed
 analyses and bad input."""
 
-import re
 
 import numpy as np
 import openmdao.api as om
@@ -11,6 +10,8 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
 from mdo_rotor.optimization.sao import SAODriver
+
+from active_inequality import quadratic_with_inequalities, reported_violation
 
 APPROXIMATIONS = ("linear", "reciprocal", "conservative", "exponential")
 
@@ -211,24 +212,6 @@ def test_linear_program_in_one_cycle():
     assert "KKT" in problem.driver.message
 
 
-def quadratic_with_inequalities(driver, start=(2.0, 1.0), upper_on_sum=None):
-    """min f = x1^2 + x2^2 over -10 <= x1, x2 <= 10 subject to g = x1 + x2 >= 1 (and, with
-    ``upper_on_sum``, h = x1 + x2 <= upper_on_sum)."""
-    constraints = {"g": {"lower": 1.0}}
-    if upper_on_sum is not None:
-        constraints["h"] = {"upper": upper_on_sum}
-    return exec_problem(["f = x1**2 + x2**2", "g = x1 + x2", "h = x1 + x2"],
-                        {name: {"lower": -10.0, "upper": 10.0} for name in ("x1", "x2")}, "f", constraints,
-                        {"x1": start[0], "x2": start[1]}, driver)
-
-
-def reported_violation(message, constraint):
-    """The scaled violation that a failure message reports for ``constraint``."""
-    match = re.search(rf"constraint '{constraint}' [<>=]+ \S+ violated by (\S+) \(scaled", message)
-    assert match, message
-    return float(match.group(1))
-
-
 @pytest.mark.parametrize("start", [(2.0, 1.0), (0.0, 0.0)])
 def test_active_inequality_optimum_is_feasible(start):
     """min x1^2 + x2^2 s.t. x1 + x2 >= 1. KKT: 2 x_i = mu, x1 + x2 = 1, so x1 = x2 = 1/2, mu = 1
@@ -264,8 +247,7 @@ def test_infeasible_inequalities_report_the_least_violation():
     message = problem.driver.message
     assert not result.success and not problem.driver.converged
     assert problem.get_val("g")[0] == pytest.approx(0.75, abs=1e-6)
-    largest = re.search(r"infeasible: constraint '(\w)'", message).group(1)
-    assert reported_violation(message, largest) == pytest.approx(0.25, rel=1e-2)
+    assert reported_violation(message) == pytest.approx(0.25, rel=1e-2)
 
 
 # -- the two-point exponential approximation inside the driver ---------------------------------------
