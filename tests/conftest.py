@@ -17,3 +17,20 @@ def write_yaml(tmp_path):
         return path
 
     return write
+
+
+@pytest.fixture
+def demo_study(tmp_path, monkeypatch):
+    """``demo_study(run_py)``: a study folder ``demo_study`` (README title "A demonstration
+    study") whose ``run.py`` is ``run_py``, in a studies folder the command looks in."""
+    from mdo_rotor.commands import study
+
+    def make(run_py: str):
+        folder = tmp_path / "studies" / "demo_study"
+        folder.mkdir(parents=True)
+        (folder / "README.md").write_text("# A demonstration study\n")
+        (folder / "run.py").write_text(run_py)
+        monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
+        return folder
+
+    return make

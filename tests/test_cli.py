@@ -361,21 +361,15 @@ def test_study_list_names_the_studies(capsys):
     assert "schank2008_optimal_trim" in json.loads(capsys.readouterr().out)["studies"]
 
 
-def test_study_run_calls_the_script_with_quick_and_out(tmp_path, monkeypatch, capsys):
+def test_study_run_calls_the_script_with_quick_and_out(tmp_path, demo_study, capsys):
     """A study folder's run.py gets --quick and --out; its aliases are read without importing it."""
-    from mdo_rotor.commands import study
-
-    folder = tmp_path / "studies" / "demo_study"
-    folder.mkdir(parents=True)
-    (folder / "README.md").write_text("# A demonstration study\n")
-    (folder / "run.py").write_text(
+    demo_study(
         'ALIASES = ("demo",)\n'
         "import pathlib, sys\n"
         "def main(argv):\n"
         "    out = pathlib.Path(argv[argv.index('--out') + 1])\n"
         "    out.mkdir(parents=True, exist_ok=True)    # the command made it, checking it before any work\n"
         "    (out / 'argv.txt').write_text(' '.join(argv))\n")
-    monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
     assert main(["study", "list"]) == 0
     assert "A demonstration study (also: demo)" in capsys.readouterr().out
     assert main(["study", "run", "demo", "--quick", "--out", str(tmp_path / "out")]) == 0

@@ -7,7 +7,6 @@ import pytest
 
 from mdo_rotor.api import study_output
 from mdo_rotor.cli import main
-from mdo_rotor.commands import study
 from mdo_rotor.study_output import OutputFolderError, check_output_folder
 
 
@@ -45,26 +44,15 @@ def test_unusable_output_folders(tmp_path):
         check_output_folder(afile / "out")
 
 
-@pytest.fixture
-def demo_study(tmp_path, monkeypatch):
-    """A study whose run.py records that it started working."""
-    folder = tmp_path / "studies" / "demo_study"
-    folder.mkdir(parents=True)
-    (folder / "README.md").write_text("# A demonstration study\n")
-    (folder / "run.py").write_text(
-        "import pathlib\n"
-        "STARTED = pathlib.Path(__file__).with_name('started')\n"
-        "def main(argv):\n"
-        "    STARTED.write_text('yes')\n")
-    monkeypatch.setattr(study, "STUDIES_FOLDER", tmp_path / "studies")
-    return folder
-
-
 def test_study_run_refuses_a_file_or_an_unwritable_folder_before_any_work(demo_study, tmp_path, capsys):
+    folder = demo_study("import pathlib\n"
+                        "STARTED = pathlib.Path(__file__).with_name('started')\n"
+                        "def main(argv):\n"
+                        "    STARTED.write_text('yes')\n")
     afile = tmp_path / "results.txt"
     afile.write_text("x")
     for out in (afile, afile / "out"):
         assert main(["study", "run", "demo_study", "--out", str(out)]) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and "--out" in err and str(afile) in err
-    assert not (demo_study / "started").exists()
+    assert not (folder / "started").exists()

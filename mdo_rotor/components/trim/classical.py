@@ -59,9 +59,14 @@ def trim_guess(ct_sigma, mu, normal_flow_ratio, theta_tw, lock_number, lift_slop
     b = np.array([ct - solidity * lift_slope / 2 * (theta_tw * (twist_weight + mu**2 / 4) - inflow_term),
                   -2 * mu * theta_tw + 2 * mu * inflow])
     theta_0, theta_1s = np.linalg.solve(A, b)
-    beta_0 = lock_number * (theta_0 * (1 + mu**2) / 8 + theta_tw * (0.1 + mu**2 / 12) + mu * theta_1s / 6 - inflow / 6)
-    theta_1c = 4 / 3 * mu * beta_0 / (1 + mu**2 / 2)
+    theta_1c = _lateral_cyclic(theta_0, theta_1s, theta_tw, inflow, mu, lock_number)
     return {"collective": theta_0, "cyclic_cos": theta_1c, "cyclic_sin": theta_1s, "inflow_0": induced}
+
+
+def _lateral_cyclic(theta_0, theta_1s, theta_tw, inflow, mu, lock_number):
+    """theta_1c for beta_1s = 0: the coning beta_0 of ``thrust_and_flapping`` times 4/3 mu/(1 + mu^2/2)."""
+    beta_0 = lock_number * (theta_0 * (1 + mu**2) / 8 + theta_tw * (0.1 + mu**2 / 12) + mu * theta_1s / 6 - inflow / 6)
+    return 4 / 3 * mu * beta_0 / (1 + mu**2 / 2)
 
 
 def collective_guess(theta_0, mu, normal_flow_ratio, theta_tw, lock_number, lift_slope, solidity):
@@ -87,9 +92,8 @@ def collective_guess(theta_0, mu, normal_flow_ratio, theta_tw, lock_number, lift
     induced = brentq(miss, -1.0, 1.0, xtol=1e-15, rtol=1e-12)
     inflow = normal_flow_ratio + induced
     sine = theta_1s(inflow)
-    beta_0 = lock_number * (theta_0 * (1 + mu**2) / 8 + theta_tw * (0.1 + mu**2 / 12) + mu * sine / 6 - inflow / 6)
-    return {"cyclic_cos": 4 / 3 * mu * beta_0 / (1 + mu**2 / 2), "cyclic_sin": sine, "inflow_0": induced,
-            "CT": thrust(inflow)}
+    return {"cyclic_cos": _lateral_cyclic(theta_0, sine, theta_tw, inflow, mu, lock_number), "cyclic_sin": sine,
+            "inflow_0": induced, "CT": thrust(inflow)}
 
 
 def autorotation_guess(collective, mu, theta_tw, lift_slope, solidity, profile_drag):
