@@ -9,11 +9,11 @@ import openmdao.api as om
 from ..components.aerodynamics.inflow_comps import INFLOW_MODELS, FlightStateComp, InflowStatesComp
 from ..components.dynamics import beam_fe
 from ..components.dynamics.blade_modes_comp import PROPERTY_UNITS, BladeModesComp
-from ..components.dynamics.blade_response_comp import BladeResponseComp
+from ..components.dynamics.blade_response_comp import PLANFORM_UNITS, BladeResponseComp
 from ..components.dynamics.floquet_stability_comp import FloquetStabilityComp
 from ..components.dynamics.modal_coefficients_comp import ModalCoefficientsComp
 from ..components.dynamics.modes import element_properties
-from ..components.dynamics.periodic_response import aero_stations
+from ..components.dynamics.periodic_response import aero_stations, planform
 from ..components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp, rigid_mode_types
 from ..components.structures.blade_properties import blade_properties
 from ..components.trim import classical
@@ -23,6 +23,7 @@ from ..components.trim.rotor_loads_comp import RotorLoadsComp
 from ..components.trim.wind_tunnel_trim_comp import CONTROLS, WindTunnelTrimComp
 from ..specs import RotorSpec
 from ..specs.rotor import airfoil_lift_slope
+from ..utils.stationwise import linear_interpolation_matrix
 
 WIND_TUNNEL_TRIM = {"collective": "CT_sigma", "cyclic_cos": "flap_sin", "cyclic_sin": "flap_cos"}
 
@@ -54,7 +55,11 @@ class TrimmedRotorGroup(om.Group):
     inputs; ``trim={}`` runs the response at fixed controls. Non-convergence raises
     ``AnalysisError`` with the residual norms, so a driver records a failed case.
 
-    Promoted inputs: the element properties of the blade (``EI_flap``, ``EI_lag``, ``GJ``,
+    Promoted inputs: the planform at the ``num_radial`` aerodynamic stations (``chord`` m,
+    ``twist`` and ``sweep`` rad, defaulting to the rotor file's; the twist is piecewise linear
+    between the stations and extrapolated linearly to the structural root and the tip, and feeds
+    the airloads, the inertial loads and the beam's pretwist alike), the element properties of
+    the blade (``EI_flap``, ``EI_lag``, ``GJ``,
     ``mass_per_length``, ``polar_inertia_per_length``, ``cg_offset``,
     ``tension_center_offset``, one value per structural element, defaulting to the rotor's own),
     ``flight_speed``, ``density``, ``speed_of_sound``, the untrimmed controls, the targets, and
@@ -143,7 +148,8 @@ class TrimmedRotorGroup(om.Group):
             else:
                 structure.add_subsystem("modes", BladeModesComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,
                                                                 mode_counts=self.options["mode_counts"],
-                                                                discrete_types=discrete), promotes=["*"])
+                                                                discrete_types=discrete, twist_stations=x),
+                                        promotes=["*"])
             structure.add_subsystem("modal", ModalCoefficientsComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,
                                                                    r_over_R=x), promotes=["*"])
         if structure is not None and not speed_trimmed:
@@ -243,6 +249,11 @@ class TrimmedRotorGroup(om.Group):
         rotor, trim = self.options["rotor"], self.trimmed
         if "rotor_speed" not in trim:
             self.set_input_defaults("rotor_speed", rotor.rotor_speed, units="rad/s")
+        # The planform at the aerodynamic stations: one input feeds the airloads, the inertial
+        # loads and the beam (the twist), defaulting to the rotor file's.
+        stations, _ = aero_stations(rotor, self.options["num_radial"])
+        for name, value in planform(rotor, stations).items():
+            self.set_input_defaults(name, value, units=PLANFORM_UNITS[name][0])
         # Element properties default to the rotor's own: those the modes need and those the loads
         # need (mass, c.g. offset, polar inertia, also for a rigid blade).
         for name, value in {**self.properties, **self.loads_properties}.items():
@@ -275,7 +286,7 @@ class TrimmedRotorGroup(om.Group):
             ct_sigma = inputs["trim.CT_sigma_target"][0]
         elif trim.get("collective") == "thrust":
             ct_sigma = inputs["trim.thrust_target"][0] / (density * rotor.disk_area * tip**2 * self.solidity)
-        twist_root, twist_tip = float(rotor.twist(0.0)), float(rotor.twist(1.0))
+        twist_root, twist_tip = twist_at_root_and_tip(rotor, self.options["num_radial"], inputs)
         try:
             lock = rotor.computed_lock_number(density)
         except (TypeError, AttributeError, ValueError):
@@ -304,6 +315,14 @@ class TrimmedRotorGroup(om.Group):
             if control in trim:
                 outputs[control] = guess[control]
         reset_response_states(self, outputs, None if self.options["inflow"] == "prescribed" else guess["inflow_0"])
+
+
+def twist_at_root_and_tip(rotor, num_radial: int, inputs) -> tuple:
+    """The built-in twist input (rad), extrapolated linearly to r = 0 and r = R: the linear twist
+    of the classical trim guess (inputs of the coupled group, by component path)."""
+    stations, _ = aero_stations(rotor, num_radial)
+    root, tip = linear_interpolation_matrix(stations, np.array([0.0, 1.0])) @ inputs["performance.twist"]
+    return float(root), float(tip)
 
 
 def reset_response_states(group, outputs, inflow_0) -> None:

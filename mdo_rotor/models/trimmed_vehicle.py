@@ -12,7 +12,7 @@ from ..components.trim.vehicle_trim_comps import (ROTOR_CONTROLS, VEHICLE_VARIAB
                                                   vehicle_trim)
 from ..specs import VehicleSpec
 from ..specs.rotor import airfoil_lift_slope
-from .trimmed_rotor import TrimmedRotorGroup, profile_drag_coefficient, reset_response_states
+from .trimmed_rotor import TrimmedRotorGroup, profile_drag_coefficient, reset_response_states, twist_at_root_and_tip
 
 
 class TrimmedVehicleGroup(TrimmedRotorGroup):
@@ -105,7 +105,8 @@ class TrimmedVehicleGroup(TrimmedRotorGroup):
         tip, area = omega * rotor.radius, rotor.disk_area
         q = 0.5 * density * speed**2
         drag = q * vehicle.fuselage.drag_area
-        twist_root, twist = float(rotor.twist(0.0)), float(rotor.twist(1.0) - rotor.twist(0.0))
+        twist_root, twist_tip = twist_at_root_and_tip(rotor, self.options["num_radial"], inputs)
+        twist = twist_tip - twist_root
         slope, cd0 = airfoil_lift_slope(rotor.airfoil_at(0.75)), profile_drag_coefficient(rotor)
         try:
             lock = rotor.computed_lock_number(density)

@@ -96,3 +96,24 @@ def pointwise_complex_step(evaluate, pointwise: dict, scalars: dict, outputs, st
         for out in outputs:
             partials[out, name] = (np.imag(result[out]) / step).ravel()
     return partials
+
+
+def linear_interpolation_matrix(x_from, x_to) -> np.ndarray:
+    """Matrix ``A`` (len(x_to), len(x_from)) with ``A @ f(x_from)`` the piecewise-linear
+    interpolant of station values at ``x_to``, extrapolated linearly beyond the first and last
+    stations (so a linear distribution is reproduced exactly everywhere). A single station gives
+    a constant."""
+    x_from = np.asarray(x_from, dtype=float)
+    x_to = np.atleast_1d(np.asarray(x_to, dtype=float))
+    A = np.zeros((x_to.size, x_from.size))
+    if x_from.size == 1:
+        A[:, 0] = 1.0
+        return A
+    if np.any(np.diff(x_from) <= 0.0):
+        raise ValueError("interpolation stations must increase strictly")
+    left = np.clip(np.searchsorted(x_from, x_to, side="right") - 1, 0, x_from.size - 2)
+    t = (x_to - x_from[left]) / (x_from[left + 1] - x_from[left])
+    rows = np.arange(x_to.size)
+    A[rows, left] = 1.0 - t
+    A[rows, left + 1] = t
+    return A

@@ -147,6 +147,36 @@ def test_total_derivatives_through_the_trim():
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
 
 
+def test_total_derivatives_with_respect_to_the_planform():
+    """check_totals of thrust, power, the trimmed collective, the 4/rev hub loads and the vacuum
+    frequencies with respect to the chord, twist and sweep at every aerodynamic station, through
+    the airloads, the inertial loads (twist), the beam (twist) and the trim; a swept, tapered
+    starting planform so no term vanishes."""
+    rotor = load("murugan2005_rotor")
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=4, num_elements=4,
+                                                           mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
+                                promotes=["*"])
+    for name in ("chord", "twist", "sweep"):
+        problem.model.add_design_var(name)
+    problem.model.add_objective("power")
+    problem.model.add_constraint("thrust", upper=1e6)
+    problem.model.add_constraint("collective", upper=1.0)
+    problem.model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2, 4 * 6 + 3], flat_indices=True, upper=1e6)
+    problem.model.add_constraint("frequencies_per_rev", upper=1e3)
+    problem.setup()
+    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+    problem.set_val("shaft_angle", np.radians(-4.0))
+    problem.set_val("CT_sigma_target", 0.07)
+    x = np.linspace(0.3, 0.9, 4)
+    problem.set_val("chord", rotor.chord(0.75) * (1.2 - 0.4 * x))
+    problem.set_val("sweep", np.radians([0.0, 2.0, 5.0, 15.0]))
+    problem.set_val("twist", np.radians(4.0 - 10.0 * x + 3.0 * x**2))
+    problem.run_model()
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=2e-4)
+
+
 def test_non_convergence_is_an_analysis_error():
     """A thrust beyond what the blade can lift within the collective bounds: Newton gives up with
     OpenMDAO's AnalysisError, which drivers record as a failed case."""

@@ -181,7 +181,7 @@ def test_attached_flow_lag_states_follow_jones_function_in_hover():
     alpha, velocity, mach = (flow[name].reshape(shape) for name in ("alpha_qs", "velocity", "mach"))
     psi = 2 * np.pi * np.arange(24) / 24
     first = lambda x: 2 * np.mean(x * np.exp(-1j * psi)[:, None], axis=0)            # 1/rev complex amplitude
-    chord = comp.chord_grid[0]
+    chord = comp.chord_grid(comp._inputs)[0]
     k = OMEGA * chord / (2 * velocity.mean(axis=0))
     for i, (a, b) in enumerate(zip(A_COEFFICIENTS, B_COEFFICIENTS)):
         states = problem.get_val(f"lag_state_{i + 1}")

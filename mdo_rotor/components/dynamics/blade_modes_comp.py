@@ -5,7 +5,10 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from dataclasses import replace
+
 from ...specs import RotorSpec
+from ...utils.stationwise import linear_interpolation_matrix
 from . import beam_fe, modes, sensitivity
 from .beam_fe import DOF_PER_NODE, PHI, PROPERTY_NAMES, V, W
 
@@ -31,6 +34,11 @@ class BladeModesComp(om.ExplicitComponent):
     frequencies cross; otherwise the ``num_modes`` lowest modes. Each shape's sign makes its
     dominant tip deflection positive.
 
+    With ``twist_stations`` (r/R) the built-in twist is the input ``twist`` (rad) at those
+    stations, piecewise linear between them and extrapolated linearly to the structural root and
+    the tip (the aerodynamic stations of the trimmed rotor, so one twist feeds the airloads and
+    the beam); otherwise the rotor file's twist at the element midpoints, fixed.
+
     Partials are analytic: eigenvalue derivatives ``d(w^2) = phi^T (dK - w^2 dM) phi`` and
     Nelson's eigenvector derivatives, with the property derivatives of K and M by complex step
     of the element matrices (``sensitivity``). Check them with finite differences: an eigensolver
@@ -48,6 +56,8 @@ class BladeModesComp(om.ExplicitComponent):
                              desc="mode family of a teetering or gimballed hub")
         self.options.declare("discrete_types", types=bool, default=True,
                              desc="mode_types as a discrete output (off inside a Newton-solved group)")
+        self.options.declare("twist_stations", types=np.ndarray, default=None, allow_none=True,
+                             desc="r/R of the twist input (None: the rotor file's twist, no input)")
 
     def setup(self):
         rotor, n = self.options["rotor"], self.options["num_elements"]
@@ -65,6 +75,12 @@ class BladeModesComp(om.ExplicitComponent):
             units, desc = PROPERTY_UNITS[name]
             self.add_input(name, val=np.ones(n), units=units, desc=f"{desc} at the element midpoints")
         self.add_input("rotor_speed", val=rotor.rotor_speed, units="rad/s", desc="rotor speed")
+        stations = self.options["twist_stations"]
+        self.twist_map = None
+        if stations is not None:
+            self.twist_map = linear_interpolation_matrix(stations, self.mesh.midpoints / rotor.radius)
+            self.add_input("twist", val=np.asarray(rotor.twist(stations), dtype=float) * np.ones(len(stations)),
+                           units="rad", desc="built-in twist at the twist stations")
         self.add_output("frequencies", val=np.ones(self.num_modes), units="rad/s", desc="natural frequencies")
         self.add_output("frequencies_per_rev", val=np.ones(self.num_modes), desc="natural frequencies over rotor speed")
         self.add_output("mode_shapes", val=np.zeros((self.num_modes, self.num_dof)),
@@ -74,13 +90,20 @@ class BladeModesComp(om.ExplicitComponent):
             self.add_discrete_output("mode_types", val=self.mode_types, desc="dominant motion of each mode")
 
     def setup_partials(self):
+        wrt = list(PROPERTY_NAMES) + ["rotor_speed"] + (["twist"] if self.twist_map is not None else [])
         for of in ("frequencies", "frequencies_per_rev", "mode_shapes"):
-            self.declare_partials(of, list(PROPERTY_NAMES) + ["rotor_speed"])
+            self.declare_partials(of, wrt)
+
+    def _mesh(self, inputs):
+        """The mesh with the element pitch of the twist input (when there is one)."""
+        if self.twist_map is None:
+            return self.mesh
+        return replace(self.mesh, theta=self.twist_map @ inputs["twist"] + self.options["collective"])
 
     def _solve(self, inputs):
         properties = {name: inputs[name] for name in PROPERTY_NAMES}
         speed = float(inputs["rotor_speed"][0])
-        K, M = beam_fe.assemble(self.mesh, properties, speed)
+        K, M = beam_fe.assemble(self._mesh(inputs), properties, speed)
         counts = self.options["mode_counts"]
         wanted = 3 * self.num_modes if counts else self.num_modes
         eigenvalues, shapes, _ = modes.solve(K, M, self.condition, wanted)
@@ -114,11 +137,15 @@ class BladeModesComp(om.ExplicitComponent):
     def compute_partials(self, inputs, partials, discrete_inputs=None):
         properties, speed, K, M, eigenvalues, shapes, _ = self._solve(inputs)
         frequencies = np.sqrt(np.clip(eigenvalues, 1e-300, None))
-        derivatives = sensitivity.element_matrix_derivatives(self.mesh, properties, speed)
-        d_eigen = sensitivity.eigenvalue_derivatives(self.mesh, derivatives, eigenvalues, shapes)
-        d_shape = sensitivity.shape_derivatives(self.mesh, derivatives, self.condition, K, M,
+        mesh, twist = self._mesh(inputs), self.twist_map is not None
+        derivatives = sensitivity.element_matrix_derivatives(mesh, properties, speed, twist=twist)
+        d_eigen = sensitivity.eigenvalue_derivatives(mesh, derivatives, eigenvalues, shapes)
+        d_shape = sensitivity.shape_derivatives(mesh, derivatives, self.condition, K, M,
                                                 eigenvalues, shapes, d_eigen)
-        for name in list(PROPERTY_NAMES) + ["rotor_speed"]:
+        if twist:   # element pitch -> twist stations
+            d_eigen["twist"] = d_eigen["twist"] @ self.twist_map
+            d_shape["twist"] = d_shape["twist"] @ self.twist_map
+        for name in list(PROPERTY_NAMES) + ["rotor_speed"] + (["twist"] if twist else []):
             d_frequency = d_eigen[name] / (2.0 * frequencies.reshape((-1,) + (1,) * (d_eigen[name].ndim - 1)))
             d_frequency = d_frequency.reshape(self.num_modes, -1)
             partials["frequencies", name] = d_frequency

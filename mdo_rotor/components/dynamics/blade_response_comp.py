@@ -25,6 +25,18 @@ SCALAR_DESC = {"rotor_speed": "rotor speed", "advance_ratio": "advance ratio in 
                "cyclic_cos": "cyclic pitch theta_1c (cos psi)", "cyclic_sin": "cyclic pitch theta_1s (sin psi)"}
 
 
+PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the elastic axis, aft positive"),
+                  "twist": ("rad", "built-in twist (the collective is measured from it)")}
+
+
+def add_planform_inputs(component, defaults: dict) -> None:
+    """Declare the blade's ``chord``, ``sweep`` and ``twist`` at the aerodynamic stations on
+    ``component``, with the rotor file's values (``periodic_response.planform``) as defaults."""
+    for name in pr.PLANFORM_FIELDS:
+        units, desc = PLANFORM_UNITS[name]
+        component.add_input(name, val=defaults[name], units=units, desc=f"{desc} at the aerodynamic stations")
+
+
 class BladeResponseComp(om.ImplicitComponent):
     """Steady periodic response of the modal blade: the modal coordinates ``q_k(psi_i)`` at
     ``num_azimuth`` equally spaced azimuths are the roots of the collocated modal equations
@@ -63,15 +75,14 @@ class BladeResponseComp(om.ImplicitComponent):
         that other components (the Floquet analysis) can evaluate these equations."""
         rotor, n_az = self.options["rotor"], self.options["num_azimuth"]
         x, width = pr.aero_stations(rotor, self.options["num_radial"])
-        self.grid = pr.grid_points(azimuths(n_az), x * rotor.radius, width, rotor.twist(x), rotor.radius,
-                                   rotor.hub.precone)
+        self.grid = pr.grid_points(azimuths(n_az), x * rotor.radius, width, rotor.radius, rotor.hub.precone)
+        self.planform = pr.planform(rotor, x)
         self.section = pr.section_data(rotor, x, n_az, pr.tip_loss_weights(rotor, self.options["num_radial"],
                                                                            self.options["tip_loss_factor"]))
         self.D = derivative_matrix(n_az)
         self.D2 = self.D @ self.D
         self.point_inputs = ["camber", "camber_rate"] if self.options["camber"] else []
         self.lag_names = ["lag_state_1", "lag_state_2"] if self.options["unsteady"] else []
-        self.chord_grid = self.section["chord"].reshape(self.grid.shape)
 
     def add_response_inputs(self, component):
         """Declare the inputs of these equations on ``component`` (this one or a Floquet analysis)."""
@@ -90,6 +101,7 @@ class BladeResponseComp(om.ImplicitComponent):
         for name in pr.AERO_SCALARS:
             default = {"rotor_speed": rotor.rotor_speed, "density": 1.225, "speed_of_sound": 340.3}.get(name, 0.0)
             component.add_input(name, val=default, units=SCALAR_UNITS.get(name), desc=SCALAR_DESC[name])
+        add_planform_inputs(component, self.planform)
         if self.options["camber"]:
             component.add_input("camber", val=np.zeros(grid), desc="camber deformation over chord")
             component.add_input("camber_rate", val=np.zeros(grid), units="1/s", desc="camber rate")
@@ -107,7 +119,8 @@ class BladeResponseComp(om.ImplicitComponent):
         n_az, n_m = self.options["num_azimuth"], self.options["num_modes"]
         n_a = self.grid.num_points
         out = "modal_coordinates"
-        self.declare_partials(out, [out] + [f"aero_{k}" for k in AERO_SHAPES] + list(pr.AERO_SCALARS))
+        self.declare_partials(out, [out] + [f"aero_{k}" for k in AERO_SHAPES] + list(pr.AERO_SCALARS)
+                              + list(pr.PLANFORM_FIELDS))
         rows = np.arange(n_az * n_m)
         mode = np.tile(np.arange(n_m), n_az)
         self.declare_partials(out, "frequencies_per_rev", rows=rows, cols=mode)
@@ -137,6 +150,9 @@ class BladeResponseComp(om.ImplicitComponent):
             for name in self.lag_names:
                 self.declare_partials(name, [name] + self.point_inputs, rows=rows, cols=cols)
                 self.declare_partials(name, [out] + [f"aero_{k}" for k in AERO_SHAPES] + list(pr.AERO_SCALARS))
+                # each point (a, j) of a lag state sees its own station's planform only
+                self.declare_partials(name, list(pr.PLANFORM_FIELDS), rows=np.arange(n_az * n_a),
+                                      cols=np.tile(np.arange(n_a), n_az))
 
     # -- evaluation --------------------------------------------------------------------------
 
@@ -147,10 +163,15 @@ class BladeResponseComp(om.ImplicitComponent):
         shapes = {kind: inputs[f"aero_{kind}"] for kind in AERO_SHAPES}
         fields = pr.modal_fields(coordinates, shapes, RESPONSE_FIELDS)
         point = {name: value.ravel() for name, value in fields.items()}
+        point.update({name: pr.over_azimuth(inputs[name], self.grid.num_azimuth) for name in pr.PLANFORM_FIELDS})
         point.update({name: inputs[name].ravel() for name in self.point_inputs})
         point.update({name: outputs[name].ravel() for name in self.lag_names})
         scalars = {name: inputs[name][0] for name in pr.AERO_SCALARS}
         return shapes, point, scalars
+
+    def chord_grid(self, inputs):
+        """The chord (m) at every point of the grid, (num_azimuth, num_points)."""
+        return np.broadcast_to(inputs["chord"], self.grid.shape)
 
     def _loads(self, values):
         return pr.aero_loads(values, values, self.grid, self.section, second_order=False)
@@ -178,7 +199,7 @@ class BladeResponseComp(om.ImplicitComponent):
             shape = self.grid.shape
             states = np.stack([outputs[name] for name in self.lag_names])
             lag = unsteady.lag_residuals(states, loads["alpha_qs"].reshape(shape), loads["velocity"].reshape(shape),
-                                         loads["mach"].reshape(shape), self.chord_grid, omega, self.D)
+                                         loads["mach"].reshape(shape), self.chord_grid(inputs), omega, self.D)
             result.update(zip(self.lag_names, lag))
         return result
 
@@ -206,7 +227,9 @@ class BladeResponseComp(om.ImplicitComponent):
         H = -np.einsum("il,jlk->ikj", q, G) * w                 # dr_j du(i, j)/dq_k
         cs_scalars = {name: scalars[name] for name in pr.CS_SCALARS}
         fixed = {name: value for name, value in scalars.items() if name not in cs_scalars}
+        fixed["twist"] = point.pop("twist")              # its partials are the pitch's
         d = stationwise.pointwise_complex_step(lambda v: self._loads({**v, **fixed}), point, cs_scalars, loads_out)
+        point["twist"] = fixed["twist"]
         pr.derived_scalar_partials(d, loads_out, self.grid)
         base = self._loads({**point, **scalars})
 
@@ -230,7 +253,8 @@ class BladeResponseComp(om.ImplicitComponent):
             d_shape[skind] += np.einsum("ikj,ijl->iklj", H, value)
         fx = base["f_x"].reshape(shape) * w
         d_coord[0] -= np.einsum("ij,jlk->ikl", fx, G)
-        return SimpleNamespace(q=q, coordinates=coordinates, shapes=shapes, scalars=scalars, d=d, base=base, G=G,
+        return SimpleNamespace(inputs=inputs, q=q, coordinates=coordinates, shapes=shapes, scalars=scalars, d=d,
+                               base=base, G=G,
                                H=H, fx=fx, d_coord=d_coord, d_shape=d_shape, omega=scalars["rotor_speed"])
 
     def _point_coupling(self, state, name):
@@ -277,6 +301,9 @@ class BladeResponseComp(om.ImplicitComponent):
         for name in self.point_inputs + self.lag_names:
             # dR_ik / d input(i, j) = -dr_j sum_loads S_load(k, j) d load(i, j) / d input / Omega^2
             partials["modal_coordinates", name] = self._point_coupling(state, name).ravel()
+        for name in pr.PLANFORM_FIELDS:
+            # a station's planform is the same at every azimuth: one column per station
+            partials["modal_coordinates", name] = self._point_coupling(state, name).reshape(size, -1)
         partials["modal_coordinates", "aero_lag_shortening"] = np.repeat(
             (np.einsum("ij,il->ijl", fx, q) / omega**2).reshape(n_az, 1, -1), n_m, axis=1).ravel()
         partials["modal_coordinates", "frequencies_per_rev"] = (2.0 * inputs["frequencies_per_rev"] * q).ravel()
@@ -287,9 +314,9 @@ class BladeResponseComp(om.ImplicitComponent):
         partials["modal_coordinates", "precone_coupling"] = -2.0 * np.sin(beta) * np.repeat(
             q1[:, None, :], n_m, axis=1).ravel()
         if self.lag_names:
-            self._lag_partials(outputs, partials, d, base, shapes, coordinates, omega)
+            self._lag_partials(inputs, outputs, partials, d, base, shapes, coordinates, omega)
 
-    def _lag_partials(self, outputs, partials, d, base, shapes, coordinates, omega):
+    def _lag_partials(self, inputs, outputs, partials, d, base, shapes, coordinates, omega):
         """Partials of the lag-state residuals ``R = Omega D X + b beta^2 (2U/c) X - A Omega D alpha_qs``
         (``unsteady.lag_residuals``), through the flow at every point."""
         n_az, n_m = self.options["num_azimuth"], self.options["num_modes"]
@@ -300,6 +327,7 @@ class BladeResponseComp(om.ImplicitComponent):
         velocity = base["velocity"].reshape(shape)
         capped = mach < 0.95
         beta2 = 1.0 - np.minimum(mach, 0.95) ** 2
+        chord = self.chord_grid(inputs)
         flow = {}                           # quantity -> (d/dq (a, j, b, l), d/dshape kind (a, j, l))
         for quantity in ("alpha_qs", "velocity", "mach"):
             field_partials = {name: d[quantity, name].reshape(shape) for name, _, _ in RESPONSE_FIELDS}
@@ -310,10 +338,10 @@ class BladeResponseComp(om.ImplicitComponent):
         eye = np.eye(n_az)
         for name, a, b in zip(self.lag_names, unsteady.A_COEFFICIENTS, unsteady.B_COEFFICIENTS):
             X = outputs[name]
-            gain = b * 2.0 * X / self.chord_grid                                   # d decay-term / d(beta^2 U)
+            gain = b * 2.0 * X / chord                                             # d decay-term / d(beta^2 U)
             e_u = gain * beta2
             e_m = gain * velocity * np.where(capped, -2.0 * mach, 0.0)
-            decay = b * beta2 * 2.0 * velocity / self.chord_grid
+            decay = b * beta2 * 2.0 * velocity / chord
             own = omega * D[:, :, None] + eye[:, :, None] * decay[:, None, :]        # (a, c, j)
             partials[name, name] = own.ravel()
             lift_lag = -a * omega                                                   # times D acting on alpha_qs
@@ -340,6 +368,12 @@ class BladeResponseComp(om.ImplicitComponent):
             for point in self.point_inputs:
                 partials[name, point] = (lift_lag * D[:, :, None] * d["alpha_qs", point].reshape(shape)[None, :, :]
                                          ).ravel()
+            for field in pr.PLANFORM_FIELDS:
+                value = (e_u * d["velocity", field].reshape(shape) + e_m * d["mach", field].reshape(shape)
+                         + lift_lag * D @ d["alpha_qs", field].reshape(shape))
+                if field == "chord":
+                    value = value - decay * X / chord                   # the decay rate 2 b beta^2 U / c
+                partials[name, field] = value.ravel()
 
     # -- stability ------------------------------------------------------------------------------
 
@@ -395,15 +429,16 @@ class BladeResponseComp(om.ImplicitComponent):
         a0, a1 = flow["alpha_qs"][0], flow["alpha_qs"][1]
         mach, velocity = base["mach"].reshape(shape), base["velocity"].reshape(shape)
         beta2 = 1.0 - np.minimum(mach, 0.95) ** 2
+        chord = self.chord_grid(state.inputs)
         E = [self._point_coupling(state, name) for name in self.lag_names]  # (n_az, n_m, n_a) each
         for name in self.lag_names:
             labels += [(name, j) for j in range(n_a)]
         start = 2 * n_m
         for m, (name, a, b) in enumerate(zip(self.lag_names, unsteady.A_COEFFICIENTS, unsteady.B_COEFFICIENTS)):
             X = outputs[name]
-            gain_u = b * beta2 * 2.0 / self.chord_grid
-            gain_m = b * 2.0 * velocity / self.chord_grid * np.where(mach < 0.95, -2.0 * mach, 0.0)
-            decay = b * beta2 * 2.0 * velocity / self.chord_grid
+            gain_u = b * beta2 * 2.0 / chord
+            gain_m = b * 2.0 * velocity / chord * np.where(mach < 0.95, -2.0 * mach, 0.0)
+            decay = b * beta2 * 2.0 * velocity / chord
             rows = slice(start + m * n_a, start + (m + 1) * n_a)
             drift = -(X / omega)[:, :, None]
             to_q = drift * (gain_u[:, :, None] * flow["velocity"][0] + gain_m[:, :, None] * flow["mach"][0]) \

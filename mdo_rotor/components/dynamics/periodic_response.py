@@ -43,6 +43,10 @@ INERTIAL_FIELDS = (("w", "w", 0), ("v", "v", 0), ("w_rate", "w", 1), ("v_rate", 
                    ("w_accel", "w", 2), ("v_accel", "v", 2),
                    ("pitch", "pitch", 0), ("pitch_rate", "pitch", 1), ("pitch_accel", "pitch", 2))
 SHORTENING_FIELDS = ("u", "u_rate", "u_accel")
+# The blade's planform at the aerodynamic points (chord m, sweep rad, built-in twist rad) and its
+# twist at the inertial points: point fields like the deflections, so design changes reach the
+# loads point by point (``twist`` adds to the pitch, its partials are the pitch's).
+PLANFORM_FIELDS = ("chord", "sweep", "twist")
 CONTROLS = ("collective", "cyclic_cos", "cyclic_sin")
 AERO_SCALARS = ("rotor_speed", "advance_ratio", "normal_flow_ratio", "inflow_0", "inflow_sin", "inflow_cos",
                 "density", "speed_of_sound") + CONTROLS
@@ -62,14 +66,11 @@ class GridPoints:
         Azimuth (rad) and radius (m) of every grid point.
     weight : ndarray (num_points,)
         Spanwise quadrature weight (m) of each point.
-    twist : ndarray (num_azimuth * num_points,)
-        Built-in twist (rad).
     """
 
     psi: np.ndarray
     r: np.ndarray
     weight: np.ndarray
-    twist: np.ndarray
     num_azimuth: int
     radius: float
     precone: float
@@ -83,11 +84,15 @@ class GridPoints:
         return (self.num_azimuth, self.num_points)
 
 
-def grid_points(psi, r, weight, twist, radius, precone) -> GridPoints:
+def grid_points(psi, r, weight, radius, precone) -> GridPoints:
     n_az, n_p = np.size(psi), np.size(r)
-    flat = lambda a: np.broadcast_to(np.asarray(a, dtype=float)[None, :], (n_az, n_p)).ravel()
-    return GridPoints(np.repeat(np.asarray(psi, dtype=float), n_p), flat(r), np.asarray(weight, dtype=float),
-                      flat(twist), n_az, float(radius), float(precone))
+    return GridPoints(np.repeat(np.asarray(psi, dtype=float), n_p), over_azimuth(r, n_az),
+                      np.asarray(weight, dtype=float), n_az, float(radius), float(precone))
+
+
+def over_azimuth(station_values, num_azimuth: int):
+    """Station values (num_points,) repeated at every azimuth, flat (azimuth-major)."""
+    return np.tile(np.asarray(station_values), num_azimuth)
 
 
 def modal_fields(coordinates, shapes, definitions):
@@ -123,16 +128,17 @@ def aero_loads(p, s, g: GridPoints, section, second_order: bool = True):
     Parameters
     ----------
     p : dict
-        Point-wise flat arrays: the :data:`AERO_FIELDS` and, with camber, ``camber`` (over
-        chord) and ``camber_rate`` (1/s); with unsteady aerodynamics ``lag_state_1/2`` (rad).
+        Point-wise flat arrays: the :data:`AERO_FIELDS`, the :data:`PLANFORM_FIELDS` and, with
+        camber, ``camber`` (over chord) and ``camber_rate`` (1/s); with unsteady aerodynamics
+        ``lag_state_1/2`` (rad).
     s : dict
         The :data:`AERO_SCALARS`.
     g : GridPoints
         The aerodynamic points.
     section : dict
-        Fixed section data (:func:`section_data`): ``chord``, ``sweep``, ``ac_offset`` (m,
-        forward of the elastic axis), ``lift_factor`` (tip-loss weights), flat, and the airfoil
-        ``groups`` of :func:`sectional.section_loads`.
+        Fixed section data (:func:`section_data`): ``ac_offset`` (m, forward of the elastic
+        axis), ``lift_factor`` (tip-loss weights), flat, and the airfoil ``groups`` of
+        :func:`sectional.section_loads`.
     second_order : bool
         Rotate the normal force and the in-plane force into the blade frame to second order in the
         slopes (the section's normal ``(-w_r, -v_r w_r, 1 - w_r^2/2)``, its lead direction
@@ -155,21 +161,22 @@ def aero_loads(p, s, g: GridPoints, section, second_order: bool = True):
     u_r = s["advance_ratio"] * omega * R * cos_psi
     u_t = omega * g.r + s["advance_ratio"] * omega * R * sin_psi + omega * p["v_rate"] + p["v_slope"] * u_r
     u_p = inflow * omega * R + omega * p["w_rate"] + (g.precone + p["w_slope"]) * u_r
-    theta, theta_rate, theta_accel = control_pitch(s, g.psi, g.twist)
+    theta, theta_rate, theta_accel = control_pitch(s, g.psi, p["twist"])
     theta = theta + p["pitch"]
     theta_dot = omega * (theta_rate + p["pitch_rate"])
     theta_ddot = omega**2 * (theta_accel + p["pitch_accel"])
     camber = p.get("camber")
-    flow = sectional.flow_state(u_t, u_p, theta, theta_dot, section["chord"], section["sweep"],
+    chord = p["chord"]
+    flow = sectional.flow_state(u_t, u_p, theta, theta_dot, chord, p["sweep"],
                                 s["speed_of_sound"], camber, p.get("camber_rate"))
     alpha = flow["alpha_qs"]
     if "lag_state_1" in p:
         alpha = alpha - p["lag_state_1"] - p["lag_state_2"]
     loads = sectional.section_loads(section["groups"], alpha, flow["inflow_angle"], flow["velocity"], flow["mach"],
-                                    section["chord"], s["density"], theta_dot, theta_ddot,
+                                    chord, s["density"], theta_dot, theta_ddot,
                                     -omega**2 * p["w_accel"], camber, section["lift_factor"])
     normal, inplane = loads["normal_force"], loads["inplane_force"]
-    radial_drag = 0.5 * s["density"] * section["chord"] * loads["cd"] * flow["velocity"] * u_r
+    radial_drag = 0.5 * s["density"] * chord * loads["cd"] * flow["velocity"] * u_r
     # The lift of a flapped and lagged blade then puts no spurious moment about its lag hinge or
     # the shaft.
     w_r, v_r = p["w_slope"], p["v_slope"]
@@ -221,7 +228,7 @@ def inertial_hub_integrands(p, s, g: GridPoints):
     the propeller moment).
     """
     omega2 = s["rotor_speed"] ** 2
-    theta, theta_rate, theta_accel = control_pitch(s, g.psi, g.twist)
+    theta, theta_rate, theta_accel = control_pitch(s, g.psi, p["twist"])
     theta = theta + p["pitch"]
     theta_rate = theta_rate + p["pitch_rate"]
     theta_accel = theta_accel + p["pitch_accel"]
@@ -293,8 +300,19 @@ def tip_loss_weights(rotor, num_radial: int, tip_loss_factor: float):
     return np.clip((tip - edges[:-1]) / np.diff(edges), 0.0, 1.0)
 
 
+def planform(rotor, r_over_R) -> dict:
+    """The rotor file's chord (m), sweep and built-in twist (rad) at stations ``r_over_R``: the
+    defaults of the :data:`PLANFORM_FIELDS` inputs."""
+    x = np.asarray(r_over_R, dtype=float)
+    if rotor.chord is None:
+        raise ValueError(f"rotor '{rotor.name}' needs a chord for the aeroelastic response")
+    return {"chord": np.asarray(rotor.chord(x), dtype=float) * np.ones_like(x),
+            "sweep": np.zeros_like(x) if rotor.sweep is None else np.asarray(rotor.sweep(x), dtype=float) * np.ones_like(x),
+            "twist": np.asarray(rotor.twist(x), dtype=float) * np.ones_like(x)}
+
+
 def section_data(rotor, r_over_R, num_azimuth: int, lift_weights=None) -> dict:
-    """Chord, sweep and aerodynamic-centre offset (flat over the grid), the airfoil groups of
+    """Aerodynamic-centre offset (flat over the grid), the airfoil groups of
     :func:`sectional.section_loads` and the lift weights (tip loss; default one) at stations
     ``r_over_R``."""
     from ..aerodynamics.airfoil import evaluator_for
@@ -313,9 +331,7 @@ def section_data(rotor, r_over_R, num_azimuth: int, lift_weights=None) -> dict:
         airfoil = rotor.airfoil_at(xj)
         groups.setdefault(id(airfoil), [airfoil, []])[1].append(j)
     points = np.arange(np.prod(shape)).reshape(shape)
-    return {"chord": flat(rotor.chord(x)),
-            "sweep": flat(rotor.sweep(x) if rotor.sweep is not None else np.zeros_like(x)),
-            "ac_offset": flat(np.zeros_like(x) if offset is None else offset),
+    return {"ac_offset": flat(np.zeros_like(x) if offset is None else offset),
             "lift_factor": flat(np.ones_like(x) if lift_weights is None else lift_weights),
             "groups": tuple((evaluator_for(a), points[:, cols].ravel()) for a, cols in groups.values())}
 
@@ -340,7 +356,8 @@ def derived_scalar_partials(d, outputs, g: GridPoints, aero: bool = True):
     """Point-wise partials with respect to the controls and inflow states, exactly, from those
     with respect to the modal fields (so they need no complex-step evaluations of their own).
 
-    The controls add to the pitch field: ``theta = theta_0 + theta_1c cos + theta_1s sin + pitch``
+    The controls and the built-in twist add to the pitch field: ``theta = theta_0 + theta_tw +
+    theta_1c cos + theta_1s sin + pitch``
     with rates ``-theta_1c sin + theta_1s cos + pitch_rate`` and accelerations likewise; the inflow
     ratio enters only through ``U_P = lambda Omega R + Omega w' + ...``, as ``R`` times the flap
     rate. ``d`` maps (output, field) to flat point-wise partials and is extended in place.
@@ -350,6 +367,7 @@ def derived_scalar_partials(d, outputs, g: GridPoints, aero: bool = True):
     for out in outputs:
         pitch, rate, accel = (d[out, name] for name in ("pitch", "pitch_rate", "pitch_accel"))
         d[out, "collective"] = pitch
+        d[out, "twist"] = pitch
         d[out, "cyclic_cos"] = c * pitch - s * rate - c * accel
         d[out, "cyclic_sin"] = s * pitch + c * rate - s * accel
         if aero:

@@ -14,10 +14,13 @@ The matrix derivatives ``dK``, ``dM`` come from complex steps of the element mat
 polynomials in the properties; no eigen-solve is differentiated by complex step). Element
 properties other than mass enter only their own element, so one complex evaluation per property
 gives that property's derivative for every element; an element's mass also loads the
-centrifugal tension inboard and is stepped element by element.
+centrifugal tension inboard and is stepped element by element. The element's pitch (built-in
+twist plus collective, ``Mesh.theta``) is local too and is differentiated the same way.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import scipy.linalg
@@ -29,8 +32,9 @@ STEP = 1e-30
 LOCAL_PROPERTIES = tuple(name for name in PROPERTY_NAMES if name != "mass_per_length")
 
 
-def element_matrix_derivatives(mesh, properties: dict, rotor_speed):
-    """Derivatives of the element matrices.
+def element_matrix_derivatives(mesh, properties: dict, rotor_speed, twist: bool = False):
+    """Derivatives of the element matrices (with ``twist``, also with respect to each element's
+    pitch ``mesh.theta``, under the key ``"twist"``).
 
     Returns
     -------
@@ -48,6 +52,10 @@ def element_matrix_derivatives(mesh, properties: dict, rotor_speed):
     for name in LOCAL_PROPERTIES:
         Ke, Me = beam_fe.element_matrices(mesh, {**base, name: base[name] + 1j * STEP}, rotor_speed)
         local[name] = (Ke.imag / STEP, Me.imag / STEP)
+    if twist:
+        pitched = replace(mesh, theta=np.asarray(mesh.theta, dtype=complex) + 1j * STEP)
+        Ke, Me = beam_fe.element_matrices(pitched, base, rotor_speed)
+        local["twist"] = (Ke.imag / STEP, Me.imag / STEP)
     n = mesh.num_elements
     dK_mass, dM_mass = [], []
     for e in range(n):
@@ -82,7 +90,7 @@ def eigenvalue_derivatives(mesh, derivatives, eigenvalues, shapes):
     def quadratic(dK, dM):  # phi_e^T (dK_e - lambda dM_e) phi_e per mode and element
         return np.einsum("mei,meij,mej->me", phi, dK[None] - lam * dM[None], phi)
 
-    out = {name: quadratic(*local[name]) for name in LOCAL_PROPERTIES}
+    out = {name: quadratic(*value) for name, value in local.items()}
     # Mass of element p: sum over the elements j whose matrices it changes.
     out["mass_per_length"] = np.einsum("mji,pjik,mjk->mp", phi, dK_mass, phi) \
         - eigenvalues[:, None] * np.einsum("mji,pjik,mjk->mp", phi, dM_mass, phi)
@@ -120,7 +128,7 @@ def shape_derivatives(mesh, derivatives, condition, K, M, eigenvalues, shapes, d
     Kr, Mr, free = beam_fe.apply_root(K, M, condition)
     phi = _element_slices(shapes, mesh.num_elements)            # (m, e, 10)
     n_modes, n_dof = shapes.shape[1], shapes.shape[0]
-    results = {name: np.zeros((n_modes, n_dof, mesh.num_elements)) for name in PROPERTY_NAMES}
+    results = {name: np.zeros((n_modes, n_dof, mesh.num_elements)) for name in (*local, "mass_per_length")}
     results["rotor_speed"] = np.zeros((n_modes, n_dof))
 
     for k in range(n_modes):
@@ -128,8 +136,7 @@ def shape_derivatives(mesh, derivatives, condition, K, M, eigenvalues, shapes, d
         # Right-hand sides -(dK - lam dM) phi as global vectors, one column per parameter.
         columns, names = [], []
         dM_phi_terms = []
-        for name in LOCAL_PROPERTIES:
-            dK, dM = local[name]
+        for name, (dK, dM) in local.items():
             rhs = -np.einsum("eij,ej->ei", dK - lam * dM, phi[k])            # (e, 10)
             global_rhs = np.stack([scatter(mesh, _only(rhs, e)) for e in range(mesh.num_elements)], axis=-1)
             columns.append(global_rhs + np.outer(M @ mode, d_eigen[name][k]))

@@ -38,7 +38,8 @@ class BeamLoadsComp(RotorLoadsComp):
             self.add_input("node_shortening", val=np.zeros((self.nodes.size, n_m, n_m)),
                            desc="foreshortening matrices G at the nodes")
         self.pitch_coupling = np.tan(rotor.hub.delta3)
-        self.node_twist = rotor.twist(self.nodes / rotor.radius)
+        x, _ = pr.aero_stations(rotor, self.options["num_radial"])
+        self.node_twist = stationwise.linear_interpolation_matrix(x, self.nodes / rotor.radius)
         self.node_psi = np.repeat(self.psi, self.nodes.size)
 
     def _integral_columns(self):
@@ -99,24 +100,25 @@ class BeamLoadsComp(RotorLoadsComp):
     def grid_precone(self):
         return self.aero.precone
 
-    def _frame_inputs(self, L, fields, scalars):
+    def _frame_inputs(self, L, fields, scalars, twist):
         n_s = self.nodes.size
         point = {f"L{k}": L.reshape(L.shape[0], n_s, 6)[:, :, k].ravel() for k in range(6)}
         point.update({name: value.ravel() for name, value in fields.items()})
         fixed = {"r": np.tile(self.nodes, L.shape[0]), "psi": self.node_psi,
-                 "twist": np.tile(self.node_twist, L.shape[0])}
+                 "twist": np.tile(self.node_twist @ twist, L.shape[0])}
         controls = {name: scalars[name] for name in pr.CONTROLS}
         return point, fixed, controls
 
     def compute(self, inputs, outputs):
         state = self._evaluate(inputs)
-        point, fixed, controls = self._frame_inputs(state.L, self._node_fields(inputs, state.q), state.scalars)
+        point, fixed, controls = self._frame_inputs(state.L, self._node_fields(inputs, state.q), state.scalars,
+                                                    inputs["twist"])
         loads = self._frame({**point, **fixed, **controls})
         shape = (self.options["num_azimuth"], self.nodes.size)
         outputs["beam_loads"] = np.stack([loads[name].reshape(shape) for name in BEAM_LOADS], axis=-1)
 
     def setup_partials(self):
-        wrt = list(pr.AERO_SCALARS) + list(self._element_inputs()) + self.point_inputs
+        wrt = list(pr.AERO_SCALARS) + list(self._element_inputs()) + list(pr.PLANFORM_FIELDS) + self.point_inputs
         if self.options["num_modes"]:
             wrt += ["modal_coordinates", "inertial_shortening", "aero_shortening", "mode_shapes", "node_shortening"] \
                 + [f"aero_{k}" for k in ("w", "w1", "v", "v1", "pitch")] + [f"inertial_{k}" for k in ("w", "v", "pitch")]
@@ -130,7 +132,8 @@ class BeamLoadsComp(RotorLoadsComp):
         n_az, n_m, n_s = self.options["num_azimuth"], self.options["num_modes"], self.nodes.size
         state = self._evaluate(inputs)
         q = state.q
-        point, fixed, controls = self._frame_inputs(state.L, self._node_fields(inputs, q), state.scalars)
+        point, fixed, controls = self._frame_inputs(state.L, self._node_fields(inputs, q), state.scalars,
+                                                    inputs["twist"])
         d = stationwise.pointwise_complex_step(lambda v: self._frame({**v, **fixed}), point, controls,
                                                list(BEAM_LOADS))
         # d(loads)/d(L): a 6 x 6 block per (azimuth, node) -> weights on vec(L) (n_az, n_s * 6)
@@ -144,6 +147,9 @@ class BeamLoadsComp(RotorLoadsComp):
         for name in pr.CONTROLS:
             direct = np.stack([d[out, name].reshape(n_az, n_s) for out in BEAM_LOADS], axis=-1)
             result[name] = result[name] + direct.reshape(n_out, 1)
+        # the node twist turns the section frame as the collective does, node by node
+        by_node = np.stack([d[out, "collective"].reshape(n_az, n_s) for out in BEAM_LOADS], axis=-1)   # (i, s, k)
+        result["twist"] = result["twist"] + np.einsum("isk,sj->iskj", by_node, self.node_twist).reshape(n_out, -1)
         if n_m:
             phi = inputs["mode_shapes"]
             sens = {f: np.stack([d[out, f].reshape(n_az, n_s) for out in BEAM_LOADS], axis=-1)   # (i, s, k)

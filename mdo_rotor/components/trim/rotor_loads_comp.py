@@ -12,7 +12,7 @@ from ...utils import stationwise
 from ...utils.spectral import azimuths, derivative_matrix
 from ..dynamics import modal_sampling
 from ..dynamics import periodic_response as pr
-from ..dynamics.blade_response_comp import SCALAR_DESC, SCALAR_UNITS
+from ..dynamics.blade_response_comp import SCALAR_DESC, SCALAR_UNITS, add_planform_inputs
 
 AERO_SHAPES = ("w", "w1", "v", "v1", "pitch")
 INERTIAL_SHAPES = ("w", "v", "pitch")
@@ -97,12 +97,15 @@ class RotorLoadsComp(om.ExplicitComponent):
         psi = azimuths(n_az)
         self.psi = psi
         x, width = pr.aero_stations(rotor, self.options["num_radial"])
-        self.aero = pr.grid_points(psi, x * rotor.radius, width, rotor.twist(x), rotor.radius, rotor.hub.precone)
+        self.aero = pr.grid_points(psi, x * rotor.radius, width, rotor.radius, rotor.hub.precone)
+        self.planform = pr.planform(rotor, x)
         self.section = pr.section_data(rotor, x, n_az, pr.tip_loss_weights(rotor, self.options["num_radial"],
                                                                            self.options["tip_loss_factor"]))
         nodes = np.linspace(rotor.structural_root, rotor.radius, self.options["num_elements"] + 1)
         r_i, w_i, self.element = modal_sampling.gauss_points(nodes)
-        self.inertial = pr.grid_points(psi, r_i, w_i, rotor.twist(r_i / rotor.radius), rotor.radius, rotor.hub.precone)
+        self.inertial = pr.grid_points(psi, r_i, w_i, rotor.radius, rotor.hub.precone)
+        # the twist is piecewise linear through its values at the aerodynamic stations
+        self.inertial_twist = stationwise.linear_interpolation_matrix(x, r_i / rotor.radius)
         self.D = derivative_matrix(n_az)
         self.D2 = self.D @ self.D
         self.solidity = self.options["solidity"] or rotor.solidity()
@@ -125,6 +128,7 @@ class RotorLoadsComp(om.ExplicitComponent):
         for name in pr.AERO_SCALARS:
             default = {"rotor_speed": rotor.rotor_speed, "density": 1.225, "speed_of_sound": 340.3}.get(name, 0.0)
             self.add_input(name, val=default, units=SCALAR_UNITS.get(name), desc=SCALAR_DESC[name])
+        add_planform_inputs(self, self.planform)
         self.point_inputs = []
         if self.options["camber"]:
             self.add_input("camber", val=np.zeros((n_az, n_a)), desc="camber deformation over chord")
@@ -239,11 +243,13 @@ class RotorLoadsComp(om.ExplicitComponent):
         scalars = {name: inputs[name][0] for name in pr.AERO_SCALARS}
         aero = {k: v.ravel() for k, v in pr.modal_fields(coordinates, aero_shapes, pr.AERO_FIELDS).items()}
         aero["u"] = pr.shortening_fields(coordinates, aero_shapes["shortening"])["u"].ravel()
+        n_az = self.options["num_azimuth"]
+        aero.update({name: pr.over_azimuth(inputs[name], n_az) for name in pr.PLANFORM_FIELDS})
         aero.update({name: inputs[name].ravel() for name in self.point_inputs})
         inertial = pr.modal_fields(coordinates, inertial_shapes, pr.INERTIAL_FIELDS)
         inertial.update(pr.shortening_fields(coordinates, G))
         inertial = {k: v.ravel() for k, v in inertial.items()}
-        n_az = self.options["num_azimuth"]
+        inertial["twist"] = pr.over_azimuth(self.inertial_twist @ inputs["twist"], n_az)
         for name in ELEMENT_PROPERTIES:
             inertial[{"mass_per_length": "mass", "polar_inertia_per_length": "polar_inertia"}.get(name, name)] = \
                 np.tile(inputs[name][self.element], n_az)
@@ -378,7 +384,9 @@ class RotorLoadsComp(om.ExplicitComponent):
         scalars that are not controls or inflow states (:func:`periodic_response.derived_scalar_partials`)."""
         cs = {name: scalars[name] for name in pr.CS_SCALARS}
         fixed = {name: value for name, value in scalars.items() if name not in cs}
-        d = stationwise.pointwise_complex_step(lambda v: self._aero({**v, **fixed}), aero, cs, outputs)
+        stepped = {name: value for name, value in aero.items() if name != "twist"}   # twist: the pitch's partials
+        fixed["twist"] = aero["twist"]
+        d = stationwise.pointwise_complex_step(lambda v: self._aero({**v, **fixed}), stepped, cs, outputs)
         return pr.derived_scalar_partials(d, outputs, self.aero)
 
     def _weighted_partials(self, weights, inputs, state):
@@ -400,7 +408,9 @@ class RotorLoadsComp(om.ExplicitComponent):
         da = self._aero_partials(aero, scalars, aero_names)
         inertial_scalars = {k: scalars[k] for k in pr.INERTIAL_SCALARS}
         fixed = {k: v for k, v in inertial_scalars.items() if k != "rotor_speed"}
-        di = stationwise.pointwise_complex_step(lambda v: self._inertial({**v, **fixed}), inertial,
+        fixed["twist"] = inertial["twist"]
+        stepped = {name: value for name, value in inertial.items() if name != "twist"}
+        di = stationwise.pointwise_complex_step(lambda v: self._inertial({**v, **fixed}), stepped,
                                                 {"rotor_speed": scalars["rotor_speed"]}, list(pr.HUB_LOADS))
         pr.derived_scalar_partials(di, pr.HUB_LOADS, self.inertial, aero=False)
         zeros_a, zeros_i = np.zeros(sa), np.zeros(si)
@@ -423,6 +433,9 @@ class RotorLoadsComp(om.ExplicitComponent):
             out[name] = value[:, None]
         for name in self.point_inputs:
             out[name] = aero_sensitivity(name).transpose(1, 0, 2).reshape(n_k, -1)
+        for name in pr.PLANFORM_FIELDS:                                               # station values
+            out[name] = aero_sensitivity(name).sum(axis=0)
+        out["twist"] = out["twist"] + inertial_sensitivity("twist").sum(axis=0) @ self.inertial_twist
         for name in ELEMENT_PROPERTIES:
             key = {"mass_per_length": "mass", "polar_inertia_per_length": "polar_inertia"}.get(name, name)
             per_point = inertial_sensitivity(key).sum(axis=0)                        # (k, j)
@@ -470,7 +483,7 @@ class RotorLoadsComp(om.ExplicitComponent):
         return out
 
     def setup_partials(self):
-        wrt = list(pr.AERO_SCALARS) + list(ELEMENT_PROPERTIES) + self.point_inputs
+        wrt = list(pr.AERO_SCALARS) + list(ELEMENT_PROPERTIES) + list(pr.PLANFORM_FIELDS) + self.point_inputs
         if self.options["num_modes"]:
             wrt += ["modal_coordinates", "inertial_shortening", "aero_shortening"] + [f"aero_{k}" for k in AERO_SHAPES] \
                 + [f"inertial_{k}" for k in INERTIAL_SHAPES]

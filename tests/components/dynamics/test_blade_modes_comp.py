@@ -88,6 +88,31 @@ def test_check_partials_finite_differences():
                    method="fd", step=1e-4, step_calc="rel", atol=1e-3, rtol=1e-3)
 
 
+def test_twist_input_partials():
+    """The built-in twist as an input at aerodynamic stations (interpolated to the elements),
+    nonlinear so the interpolation matters, with unequal stiffnesses so pretwist couples flap and
+    lag."""
+    rotor = load("murugan2005_rotor")
+    n = 5
+    stations = np.linspace(0.15, 0.95, 4)
+    inputs = random_inputs(rotor, n, 5)
+    inputs["twist"] = np.radians([8.0, -2.0, -5.0, -12.0])
+    check_partials(BladeModesComp(rotor=rotor, num_elements=n, mode_counts=COUNTS, twist_stations=stations), inputs,
+                   method="fd", step=1e-4, step_calc="rel", atol=1e-3, rtol=1e-3)
+
+
+def test_twist_input_reproduces_the_rotor_files_linear_twist():
+    """A linear twist is reproduced exactly by its values at any stations (piecewise-linear
+    interpolation extrapolated linearly to the structural root and the tip)."""
+    rotor = load("murugan2005_rotor")
+    inputs = random_inputs(rotor, 6, 6)
+    fixed = run_component(BladeModesComp(rotor=rotor, num_elements=6, mode_counts=COUNTS), inputs)
+    stations = np.array([0.3, 0.55, 0.9])
+    design = run_component(BladeModesComp(rotor=rotor, num_elements=6, mode_counts=COUNTS, twist_stations=stations),
+                           {**inputs, "twist": rotor.twist(stations)})
+    assert design.get_val("frequencies") == pytest.approx(fixed.get_val("frequencies"), rel=1e-10)
+
+
 def test_articulated_blade_partials():
     rotor = load("chattopadhyay_gbh_study_a_rotor")
     n = 5

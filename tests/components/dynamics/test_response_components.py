@@ -11,7 +11,7 @@ from mdo_rotor.components.dynamics.blade_response_comp import AERO_SHAPES, Blade
 from mdo_rotor.components.dynamics.modal_coefficients_comp import ModalCoefficientsComp
 from mdo_rotor.components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp
 from mdo_rotor.specs import load
-from mdo_rotor.utils.testing import check_partials, run_component
+from mdo_rotor.utils.testing import check_partials, run_component, varied_planform
 
 N_ELEMENTS, N_MODES, N_RADIAL, N_AZIMUTH = 4, 3, 4, 8
 
@@ -94,6 +94,7 @@ def test_response_partials(camber, unsteady):
         "inflow_sin": -0.01, "inflow_cos": 0.02, "density": 1.1, "speed_of_sound": 335.0,
         "collective": 0.12, "cyclic_cos": 0.02, "cyclic_sin": -0.05,
     })
+    inputs.update(varied_planform(rotor, N_RADIAL, rng))
     if camber:
         inputs["camber"] = rng.normal(size=(N_AZIMUTH, N_RADIAL)) * 1e-3
         inputs["camber_rate"] = rng.normal(size=(N_AZIMUTH, N_RADIAL)) * 0.1

@@ -13,7 +13,7 @@ from mdo_rotor.components.trim import classical
 from mdo_rotor.components.trim.rotor_loads_comp import AERO_SHAPES, INERTIAL_SHAPES, RotorLoadsComp
 from mdo_rotor.components.trim.wind_tunnel_trim_comp import WindTunnelTrimComp
 from mdo_rotor.specs import load
-from mdo_rotor.utils.testing import check_partials, run_component
+from mdo_rotor.utils.testing import check_partials, run_component, varied_planform
 
 N_ELEMENTS, N_MODES, N_RADIAL = 3, 3, 4
 N_AZIMUTH = 20            # a multiple of the 4 blades that resolves 8/rev
@@ -44,6 +44,7 @@ def loads_inputs(rng, n_i):
         "inflow_sin": -0.01, "inflow_cos": 0.02, "density": 1.1, "speed_of_sound": 335.0,
         "collective": 0.12, "cyclic_cos": 0.02, "cyclic_sin": -0.05,
     })
+    inputs.update(varied_planform(load("murugan2005_rotor"), N_RADIAL, rng))
     return inputs
 
 
