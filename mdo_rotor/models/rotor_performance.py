@@ -6,7 +6,9 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.aerodynamics import bemt
-from ..components.aerodynamics.bemt_comps import KERNEL_OPTIONS, BEMTInflowComp, BEMTPerformanceComp, performance
+from ..components.aerodynamics.bemt_comps import (KERNEL_OPTIONS, PLANFORM, BEMTInflowComp, BEMTPerformanceComp,
+                                                  geometry_with, performance)
+from ..components.planform.parameterization_comps import add_parameterizations
 from ..specs import RotorSpec
 
 TRIM_TARGETS = {"thrust": "N", "CT_sigma": None, "CP_sigma": None, "power": "W"}
@@ -15,8 +17,11 @@ TRIM_TARGETS = {"thrust": "N", "CT_sigma": None, "CP_sigma": None, "power": "W"}
 class RotorPerformanceGroup(om.Group):
     """BEMT of one rotor (``BEMTInflowComp`` + ``BEMTPerformanceComp``).
 
-    Promoted inputs: ``rotor_speed``, ``axial_speed``, ``density``, ``speed_of_sound`` and, unless
-    trimmed, ``collective``. With ``trim_to`` set to ``thrust``, ``CT_sigma``, ``CP_sigma`` or
+    Promoted inputs: ``rotor_speed``, ``axial_speed``, ``density``, ``speed_of_sound``, the
+    planform at the annulus midpoints (``chord`` m, ``twist``, ``sweep`` rad, the rotor file's by
+    default, or fed by the ``planform`` parameterizations: field -> component of
+    ``components.planform.parameterization_comps``, whose parameters are promoted as
+    ``<field>_<parameter>``) and, unless trimmed, ``collective``. With ``trim_to`` set to ``thrust``, ``CT_sigma``, ``CP_sigma`` or
     ``power``, a balance makes ``collective`` an implicit output that meets the input
     ``<trim_to>_target``, solved by Newton (the inflow component converging itself at every
     iteration) from a bracketed starting collective; untrimmed, the inflow is solved once. Total
@@ -36,9 +41,15 @@ class RotorPerformanceGroup(om.Group):
         self.options.declare("solidity", types=float, default=None, allow_none=True,
                              desc="solidity for CT/sigma and CP/sigma (default: the rotor's)")
         self.options.declare("collective_guess", types=float, default=0.15, desc="initial collective (rad)")
+        self.options.declare("planform", types=dict, default={}, recordable=False,
+                             desc="field (chord, twist, sweep) -> parameterization component")
 
     def setup(self):
         shared = {key: self.options[key] for key in ("rotor", "num_radial", *KERNEL_OPTIONS)}
+        if self.options["planform"]:
+            rotor, n = self.options["rotor"], self.options["num_radial"]
+            edges = np.linspace(rotor.root_cutout, rotor.radius, n + 1)
+            add_parameterizations(self, self.options["planform"], 0.5 * (edges[:-1] + edges[1:]) / rotor.radius)
         self.add_subsystem("inflow", BEMTInflowComp(**shared), promotes_inputs=["*"], promotes_outputs=["phi"])
         self.add_subsystem("performance", BEMTPerformanceComp(**shared, solidity=self.options["solidity"]),
                            promotes=["*"])
@@ -77,6 +88,7 @@ class RotorPerformanceGroup(om.Group):
             return
         self._solved_before = True
         comp = self.inflow
+        geometry = geometry_with(comp.geometry, {name: inputs[f"performance.{name}"] for name in PLANFORM})
         scalars = {name: inputs[f"performance.{name}"][0]
                    for name in ("rotor_speed", "axial_speed", "density", "speed_of_sound")}
         wanted = inputs[f"trim.{target}_target"][0]
@@ -85,11 +97,11 @@ class RotorPerformanceGroup(om.Group):
 
         def miss(collective):
             try:
-                phi = bemt.solve_inflow(comp.geometry, collective, scalars["rotor_speed"], scalars["axial_speed"],
+                phi = bemt.solve_inflow(geometry, collective, scalars["rotor_speed"], scalars["axial_speed"],
                                         scalars["speed_of_sound"], options)
             except ValueError:
                 return -np.inf
-            values, _ = performance(comp.geometry, phi, collective, scalars["rotor_speed"], scalars["axial_speed"],
+            values, _ = performance(geometry, phi, collective, scalars["rotor_speed"], scalars["axial_speed"],
                                     scalars["density"], scalars["speed_of_sound"], options, solidity)
             return values[target] - wanted
 

@@ -15,6 +15,7 @@ from ..components.dynamics.modal_coefficients_comp import ModalCoefficientsComp
 from ..components.dynamics.modes import element_properties
 from ..components.dynamics.periodic_response import aero_stations, planform
 from ..components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp, rigid_mode_types
+from ..components.planform.parameterization_comps import add_parameterizations
 from ..components.structures.blade_properties import blade_properties
 from ..components.trim import classical
 from ..components.trim.beam_loads_comp import BeamLoadsComp
@@ -58,7 +59,10 @@ class TrimmedRotorGroup(om.Group):
     Promoted inputs: the planform at the ``num_radial`` aerodynamic stations (``chord`` m,
     ``twist`` and ``sweep`` rad, defaulting to the rotor file's; the twist is piecewise linear
     between the stations and extrapolated linearly to the structural root and the tip, and feeds
-    the airloads, the inertial loads and the beam's pretwist alike), the element properties of
+    the airloads, the inertial loads and the beam's pretwist alike; with ``planform`` (field ->
+    component of ``components.planform.parameterization_comps``) a field is the output of its
+    parameterization instead, whose parameters are promoted as ``<field>_<parameter>``), the
+    element properties of
     the blade (``EI_flap``, ``EI_lag``, ``GJ``,
     ``mass_per_length``, ``polar_inertia_per_length``, ``cg_offset``,
     ``tension_center_offset``, one value per structural element, defaulting to the rotor's own),
@@ -106,6 +110,8 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("warm_start", types=bool, default=False,
                              desc="start each solve from the last solution instead of the classical guess")
         self.options.declare("newton_maxiter", types=int, default=30, desc="Newton iterations")
+        self.options.declare("planform", types=dict, default={}, recordable=False,
+                             desc="field (chord, twist, sweep) -> parameterization component feeding it")
 
     def setup(self):
         rotor = self.options["rotor"]
@@ -135,6 +141,10 @@ class TrimmedRotorGroup(om.Group):
         self.num_azimuth = self.options["num_azimuth"] or max(6 * rotor.num_blades, 12)
         shared = dict(rotor=rotor, num_azimuth=self.num_azimuth, num_radial=self.options["num_radial"])
         x, _ = aero_stations(rotor, self.options["num_radial"])
+        self.parameterized = set()
+        if self.options["planform"]:
+            self.parameterized = add_parameterizations(self.add_subsystem("planform", om.Group(), promotes=["*"]),
+                                                       self.options["planform"], x)
         structure = None
         speed_trimmed = "rotor_speed" in trim
         if self.num_modes:
@@ -253,7 +263,8 @@ class TrimmedRotorGroup(om.Group):
         # loads and the beam (the twist), defaulting to the rotor file's.
         stations, _ = aero_stations(rotor, self.options["num_radial"])
         for name, value in planform(rotor, stations).items():
-            self.set_input_defaults(name, value, units=PLANFORM_UNITS[name][0])
+            if name not in self.parameterized:
+                self.set_input_defaults(name, value, units=PLANFORM_UNITS[name][0])
         # Element properties default to the rotor's own: those the modes need and those the loads
         # need (mass, c.g. offset, polar inertia, also for a rigid blade).
         for name, value in {**self.properties, **self.loads_properties}.items():

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import openmdao.api as om
 
@@ -32,6 +34,8 @@ PERFORMANCE = {
 STEP = 1e-30
 LOAD_TOTALS = ("thrust", "torque", "induced_power", "profile_power", "swirl_power")
 KERNEL_OPTIONS = ("tip_loss", "root_loss", "small_angle", "swirl_drag")
+PLANFORM = {"chord": ("m", "chord"), "twist": ("rad", "built-in twist (the collective adds to it)"),
+            "sweep": ("rad", "sweep, aft positive")}
 
 
 def _declare_options(comp):
@@ -49,20 +53,34 @@ def _kernel_options(comp) -> dict:
     return {key: comp.options[key] for key in KERNEL_OPTIONS}
 
 
+def _add_planform(comp):
+    """The annuli of the rotor and the planform inputs at their midpoints (the rotor file's
+    values by default)."""
+    comp.geometry = bemt.geometry_of(comp.options["rotor"], comp.options["num_radial"])
+    for name, (units, desc) in PLANFORM.items():
+        comp.add_input(name, val=getattr(comp.geometry, name), units=units, desc=f"{desc} at the annulus midpoints")
+
+
+def geometry_with(geometry, planform):
+    """``geometry`` with the chord, twist and sweep of ``planform`` (arrays per annulus)."""
+    return replace(geometry, **{name: planform[name] for name in PLANFORM})
+
+
 class BEMTInflowComp(om.ImplicitComponent):
     """Inflow angle of every annulus, the root of the BEMT residual (``bemt.residual``).
 
     ``solve_nonlinear`` finds each annulus's root by bisection and Newton polishing, so the
     component converges by itself inside a Newton solver with ``solve_subsystems=True``; no
-    thrusting solution raises ``AnalysisError`` naming the annuli. Partials by complex step, one
-    evaluation for the diagonal block and one per scalar input.
+    thrusting solution raises ``AnalysisError`` naming the annuli. The planform (``chord``,
+    ``twist``, ``sweep`` per annulus) is an input. Partials by complex step, one evaluation for
+    each diagonal block (the angles, each planform field) and one per scalar input.
     """
 
     def initialize(self):
         _declare_options(self)
 
     def setup(self):
-        self.geometry = bemt.geometry_of(self.options["rotor"], self.options["num_radial"])
+        _add_planform(self)
         n = self.options["num_radial"]
         for name in ("collective", "rotor_speed", "axial_speed", "speed_of_sound"):
             units, desc = SCALARS[name]
@@ -71,7 +89,7 @@ class BEMTInflowComp(om.ImplicitComponent):
 
     def setup_partials(self):
         n = self.options["num_radial"]
-        self.declare_partials("phi", "phi", rows=np.arange(n), cols=np.arange(n))
+        self.declare_partials("phi", ["phi", *PLANFORM], rows=np.arange(n), cols=np.arange(n))
         self.declare_partials("phi", ["collective", "rotor_speed", "axial_speed", "speed_of_sound"],
                               rows=np.arange(n), cols=np.zeros(n, dtype=int))
 
@@ -80,22 +98,26 @@ class BEMTInflowComp(om.ImplicitComponent):
                 inputs["speed_of_sound"][0], _kernel_options(self))
 
     def apply_nonlinear(self, inputs, outputs, residuals):
-        residuals["phi"] = bemt.residual(self.geometry, outputs["phi"], *self._args(inputs))
+        residuals["phi"] = bemt.residual(geometry_with(self.geometry, inputs), outputs["phi"], *self._args(inputs))
 
     def solve_nonlinear(self, inputs, outputs):
         try:
-            outputs["phi"] = bemt.solve_inflow(self.geometry, *self._args(inputs))
+            outputs["phi"] = bemt.solve_inflow(geometry_with(self.geometry, inputs), *self._args(inputs))
         except ValueError as problem:
             raise om.AnalysisError(f"{self.msginfo}: {problem}") from None
 
     def linearize(self, inputs, outputs, partials):
         args = list(self._args(inputs))
         phi = outputs["phi"]
-        partials["phi", "phi"] = np.imag(bemt.residual(self.geometry, phi + 1j * STEP, *args)) / STEP
+        geometry = geometry_with(self.geometry, inputs)
+        partials["phi", "phi"] = np.imag(bemt.residual(geometry, phi + 1j * STEP, *args)) / STEP
+        for name in PLANFORM:
+            stepped = replace(geometry, **{name: inputs[name] + 1j * STEP})
+            partials["phi", name] = np.imag(bemt.residual(stepped, phi, *args)) / STEP
         for position, name in enumerate(("collective", "rotor_speed", "axial_speed", "speed_of_sound")):
             perturbed = list(args)
             perturbed[position] = args[position] + 1j * STEP
-            partials["phi", name] = np.imag(bemt.residual(self.geometry, phi, *perturbed)) / STEP
+            partials["phi", name] = np.imag(bemt.residual(geometry, phi, *perturbed)) / STEP
 
 
 def performance(geometry, phi, collective, rotor_speed, axial_speed, density, speed_of_sound,
@@ -122,9 +144,10 @@ def derived(totals, rotor_speed, axial_speed, density, radius, solidity):
 
 class BEMTPerformanceComp(om.ExplicitComponent):
     """Thrust, torque, power, coefficients, figure of merit and propulsive efficiency from the
-    annulus inflow angles (see :mod:`bemt`). ``solidity`` defaults to the rotor's thrust-weighted
-    solidity. Partials by complex step: each annulus's loads depend on its own inflow angle
-    only, so one evaluation gives the whole row."""
+    annulus inflow angles and the planform (see :mod:`bemt`). ``solidity`` (the reference of
+    the coefficients, fixed as the design changes) defaults to the rotor's thrust-weighted
+    solidity. Partials by complex step: each annulus's loads depend on its own inflow angle and
+    planform only, so one evaluation per field gives the whole row."""
 
     def initialize(self):
         _declare_options(self)
@@ -133,7 +156,7 @@ class BEMTPerformanceComp(om.ExplicitComponent):
 
     def setup(self):
         rotor = self.options["rotor"]
-        self.geometry = bemt.geometry_of(rotor, self.options["num_radial"])
+        _add_planform(self)
         self.solidity = self.options["solidity"] or rotor.solidity()
         self.add_input("phi", val=np.full(self.options["num_radial"], 0.05), units="rad", desc="annulus inflow angles")
         for name, (units, desc) in SCALARS.items():
@@ -142,36 +165,46 @@ class BEMTPerformanceComp(om.ExplicitComponent):
             self.add_output(name, val=1.0, units=units, desc=desc)
 
     def setup_partials(self):
-        self.declare_partials(list(PERFORMANCE), ["phi", *SCALARS])
+        self.declare_partials(list(PERFORMANCE), ["phi", *PLANFORM, *SCALARS])
 
-    def _evaluate(self, phi, scalars):
-        return performance(self.geometry, phi, scalars["collective"], scalars["rotor_speed"],
+    def _evaluate(self, phi, scalars, geometry):
+        return performance(geometry, phi, scalars["collective"], scalars["rotor_speed"],
                            scalars["axial_speed"], scalars["density"], scalars["speed_of_sound"],
                            _kernel_options(self), self.solidity)
 
     def compute(self, inputs, outputs):
         scalars = {name: inputs[name][0] for name in SCALARS}
-        values, _ = self._evaluate(inputs["phi"], scalars)
+        values, _ = self._evaluate(inputs["phi"], scalars, geometry_with(self.geometry, inputs))
         for name in PERFORMANCE:
             outputs[name] = values[name]
 
     def compute_partials(self, inputs, partials):
         scalars = {name: inputs[name][0] for name in SCALARS}
         phi = inputs["phi"]
-        # Per-annulus loads with every angle stepped at once, then the chain through the totals.
-        _, loads = self._evaluate(phi + 1j * STEP, scalars)
-        d_totals = {name: np.imag(loads[name]) / STEP for name in LOAD_TOTALS}
-        base, _ = self._evaluate(phi, scalars)
-        base_totals = {name: base[name] for name in d_totals}
+        geometry = geometry_with(self.geometry, inputs)
+        base, _ = self._evaluate(phi, scalars, geometry)
+        base_totals = {name: base[name] for name in LOAD_TOTALS}
         args = (scalars["rotor_speed"], scalars["axial_speed"], scalars["density"], self.geometry.radius, self.solidity)
-        d_phi = {name: np.zeros_like(phi) for name in PERFORMANCE}
-        for total in d_totals:
+        # d outputs / d totals, once: the totals are sums over the annuli
+        d_derived = {}
+        for total in LOAD_TOTALS:
             stepped = derived({**base_totals, total: base_totals[total] + 1j * STEP}, *args)
+            d_derived[total] = {name: np.imag(stepped[name]) / STEP for name in PERFORMANCE}
+        # Per-annulus loads with one per-annulus input stepped at every annulus at once, then the
+        # chain through the totals.
+        for vector in ("phi", *PLANFORM):
+            if vector == "phi":
+                _, loads = self._evaluate(phi + 1j * STEP, scalars, geometry)
+            else:
+                _, loads = self._evaluate(phi, scalars, replace(geometry, **{vector: inputs[vector] + 1j * STEP}))
+            d_vector = {name: np.zeros_like(phi) for name in PERFORMANCE}
+            for total in LOAD_TOTALS:
+                d_total = np.imag(loads[total]) / STEP
+                for name in PERFORMANCE:
+                    d_vector[name] += d_derived[total][name] * d_total
             for name in PERFORMANCE:
-                d_phi[name] += np.imag(stepped[name]) / STEP * d_totals[total]
-        for name in PERFORMANCE:
-            partials[name, "phi"] = d_phi[name]
+                partials[name, vector] = d_vector[name]
         for scalar in SCALARS:
-            stepped, _ = self._evaluate(phi, {**scalars, scalar: scalars[scalar] + 1j * STEP})
+            stepped, _ = self._evaluate(phi, {**scalars, scalar: scalars[scalar] + 1j * STEP}, geometry)
             for name in PERFORMANCE:
                 partials[name, scalar] = np.imag(stepped[name]) / STEP

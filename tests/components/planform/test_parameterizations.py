@@ -1,0 +1,153 @@
+"""Planform parameterizations: seed 001's equations at their printed reference values, analytic
+partials by complex step, and feeding a trimmed rotor and a BEMT rotor through the groups."""
+
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_totals
+
+from mdo_rotor.components.planform import parameterizations as kernels
+from mdo_rotor.components.planform.parameterization_comps import (LiftingLineSweepComp, PiecewiseLinearComp,
+                                                                  PolynomialDistributionComp, PowerTwistComp,
+                                                                  TaperedChordComp)
+from mdo_rotor.models.rotor_performance import RotorPerformanceGroup
+from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
+from mdo_rotor.specs import load
+from mdo_rotor.utils.testing import check_partials
+
+X = np.linspace(0.1, 0.95, 7)
+
+
+def test_proprotor_reference_chord_and_twist_match_the_rotor_file():
+    """Seed 001 Table 6 reference coefficients in Eqs. 27-28 reproduce the built-in proprotor's
+    chord (c/R) and twist (deg), which the data file gives by the same table."""
+    rotor = load("chattopadhyay_proprotor")
+    chord, _ = kernels.polynomial(X, [0.121, -0.152, -0.487, -0.461], about=0.75, scale=rotor.radius)
+    twist, _ = kernels.polynomial(X, np.radians([0.204, -36.82, 7.43, -17.79]), about=0.75)
+    assert chord == pytest.approx(rotor.chord(X), rel=1e-12)
+    assert twist == pytest.approx(rotor.twist(X), abs=1e-12)
+
+
+def test_proprotor_lifting_line_gives_eq_31_sweep():
+    """Eq. 31: Lambda = atan(eps1 + 2 eps2 y), Table 6's reference eps = (0.0349, 0.0707): 2.0 deg
+    at the root, 9.9 deg at the tip (atan(0.1763) = 10.0 deg, the |eps| <= tan 15 deg bound not
+    reached), as the rotor file's quarter-chord line gives (which the file's reader interpolates in its
+    tabulation at 201 stations, to 1e-7)."""
+    sweep, _ = kernels.lifting_line_sweep(np.array([0.0, 1.0]), [0.0349, 0.0707])
+    assert np.degrees(sweep) == pytest.approx([np.degrees(np.arctan(0.0349)), np.degrees(np.arctan(0.1763))])
+    rotor = load("chattopadhyay_proprotor")
+    assert kernels.lifting_line_sweep(X, [0.0349, 0.0707])[0] == pytest.approx(rotor.sweep(X), rel=1e-6)
+
+
+def test_tapered_chord_limits():
+    """Eq. 20: p = 0 is the linear taper of Eq. 7; lambda = alpha = p = 1 a triangle closing at
+    the tip, c = c_r (1 - x); the reference alpha = p = 0.01 is rectangular to 0.2 % at 0.95R."""
+    linear, _ = kernels.tapered_chord(X, 0.5, 0.6, 0.01, 0.0)
+    assert linear == pytest.approx(0.5 * (1 - 0.4 * X))
+    triangle, _ = kernels.tapered_chord(X, 0.5, 1.0, 1.0, 1.0)
+    assert triangle == pytest.approx(0.5 * (1 - X))
+    reference, _ = kernels.tapered_chord(X, 0.45, 1.0, 0.01, 0.01)
+    assert reference == pytest.approx(0.45, rel=2e-3)
+
+
+def test_power_twist_limits():
+    """Eq. 21 as printed: delta = 1 is linear from theta_r to tau theta_r; the Study B reference
+    (theta_r = 30 deg, tau = -1/3) gives 30 - 40 r/R deg, as the rotor file states."""
+    twist, _ = kernels.power_twist(X, np.radians(30.0), -1.0 / 3.0, 1.0)
+    assert np.degrees(twist) == pytest.approx(30.0 - 40.0 * X)
+    rotor = load("chattopadhyay_gbh_study_b_rotor")
+    assert twist == pytest.approx(rotor.twist(X), abs=1e-12)
+
+
+def test_piecewise_linear_reproduces_a_line_and_interpolates():
+    matrix = kernels.piecewise_linear(X, np.array([0.2, 0.5, 1.0]))
+    assert matrix @ (3.0 - 2.0 * np.array([0.2, 0.5, 1.0])) == pytest.approx(3.0 - 2.0 * X)
+
+
+@pytest.mark.parametrize("comp, values", [
+    (PolynomialDistributionComp(field="chord", degree=3, about=0.75, scale=7.62), {"coefficients": [0.12, -0.15, -0.5, -0.4]}),
+    (PolynomialDistributionComp(field="twist", degree=2), {"coefficients": [0.2, -0.3, 0.1]}),
+    (TaperedChordComp(), {"root": 0.45, "taper_ratio": 0.7, "tip_length": 0.3, "tip_shape": 0.6}),
+    (PowerTwistComp(field="twist"), {"root": 0.5, "tip_ratio": -0.4, "exponent": 1.7}),
+    (LiftingLineSweepComp(field="sweep"), {"coefficients": [0.03, 0.07]}),
+    (PiecewiseLinearComp(field="twist", control_points=np.array([0.2, 0.6, 1.0])), {"control_values": [0.3, 0.0, -0.2]}),
+])
+def test_partials(comp, values):
+    comp.options["r_over_R"] = X
+    check_partials(comp, values, atol=1e-10, rtol=1e-10)
+
+
+def test_wrong_field_and_parameter_are_named():
+    comp = TaperedChordComp(field="twist", r_over_R=X)
+    with pytest.raises(ValueError, match="taper parameterizes the chord"):
+        check_partials(comp, {})
+    with pytest.raises(ValueError, match="unknown parameters"):
+        check_partials(PowerTwistComp(field="twist", r_over_R=X, values={"slope": 1.0}), {})
+    with pytest.raises(ValueError, match="not one of"):
+        problem = om.Problem(reports=False)
+        problem.model.add_subsystem("rotor", RotorPerformanceGroup(rotor=load("chattopadhyay_proprotor"),
+                                                                   planform={"camber": TaperedChordComp()}))
+        problem.setup()
+
+
+def test_parameterized_proprotor_hover_matches_its_rotor_file_and_totals():
+    """The proprotor in hover by BEMT with its chord, twist and sweep from Eqs. 27-31 at Table 6's
+    reference coefficients: the same thrust and power as the rotor file's planform, and total
+    derivatives of the figure of merit and thrust with respect to the 10 coefficients."""
+    rotor = load("chattopadhyay_proprotor")
+    planform = {"chord": PolynomialDistributionComp(degree=3, about=0.75, scale=rotor.radius,
+                                                    values={"coefficients": [0.121, -0.152, -0.487, -0.461]}),
+                "twist": PolynomialDistributionComp(degree=3, about=0.75,
+                                                    values={"coefficients": np.radians([0.204, -36.82, 7.43, -17.79])}),
+                "sweep": LiftingLineSweepComp(values={"coefficients": [0.0349, 0.0707]})}
+    results = []
+    for options in ({}, {"planform": planform}):
+        problem = om.Problem(reports=False)
+        problem.model.add_subsystem("rotor", RotorPerformanceGroup(rotor=rotor, num_radial=12, **options),
+                                    promotes=["*"])
+        if options:
+            for name in ("chord_coefficients", "twist_coefficients", "sweep_coefficients"):
+                problem.model.add_design_var(name)
+            problem.model.add_objective("figure_of_merit")
+            problem.model.add_constraint("thrust", lower=0.0)
+        problem.setup()
+        problem.set_val("collective", np.radians(8.0))
+        problem.set_val("rotor_speed", rotor.rotor_speed)
+        problem.set_val("axial_speed", 0.0)
+        problem.set_val("density", 1.225)
+        problem.set_val("speed_of_sound", 340.3)
+        problem.run_model()
+        results.append((problem.get_val("thrust")[0], problem.get_val("power")[0]))
+    assert results[1] == pytest.approx(results[0], rel=1e-9)      # the inflow solve's tolerance
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=1e-5)
+
+
+def test_tapered_blade_trims_with_the_parameterized_chord():
+    """Seed 002's rotor with a tapered chord (Eq. 7, taper 0.6) and a linear twist given by its
+    rate: the trimmed rotor meets its CT/sigma with the parameterized planform in the graph, the
+    twist rate reproduces the file's -8 deg (so only the chord changes the trim), and the totals
+    of power and collective with respect to the taper ratio and twist rate match differences."""
+    rotor = load("murugan2005_rotor")
+    planform = {"chord": TaperedChordComp(values={"root": float(rotor.chord(0.0)), "taper_ratio": 0.6}),
+                "twist": PolynomialDistributionComp(degree=1, values={"coefficients": [float(rotor.twist(0.0)),
+                                                                                      np.radians(-8.0)]})}
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=5, num_elements=4,
+                                                           mode_counts={"flap": 2, "lag": 1, "torsion": 1},
+                                                           planform=planform), promotes=["*"])
+    problem.model.add_design_var("chord_taper_ratio")
+    problem.model.add_design_var("twist_coefficients", indices=[1])
+    problem.model.add_objective("power")
+    problem.model.add_constraint("collective", upper=1.0)
+    problem.setup()
+    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+    problem.set_val("shaft_angle", np.radians(-4.0))
+    problem.set_val("CT_sigma_target", 0.07)
+    problem.run_model()
+    x = problem.model.rotor.planform.chord_parameterization.options["r_over_R"]
+    assert problem.get_val("chord") == pytest.approx(rotor.chord(0.0) * (1 - 0.4 * x))
+    assert problem.get_val("twist") == pytest.approx(rotor.twist(x))
+    assert problem.get_val("CT_sigma")[0] == pytest.approx(0.07, rel=1e-8)
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=2e-4)
