@@ -6,8 +6,14 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.aerodynamics import bemt
-from ..components.aerodynamics.bemt_comps import (KERNEL_OPTIONS, PLANFORM, BEMTInflowComp, BEMTPerformanceComp,
-                                                  geometry_with, performance)
+from ..components.aerodynamics.bemt_comps import (
+    KERNEL_OPTIONS,
+    PLANFORM,
+    BEMTInflowComp,
+    BEMTPerformanceComp,
+    geometry_with,
+    performance,
+)
 from ..components.planform.parameterization_comps import add_parameterizations
 from ..specs import RotorSpec
 

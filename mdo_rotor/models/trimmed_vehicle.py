@@ -7,9 +7,15 @@ import numpy as np
 
 from ..components.trim import classical
 from ..components.trim.vehicle import edgewise_induced_velocity
-from ..components.trim.vehicle_trim_comps import (ROTOR_CONTROLS, VEHICLE_VARIABLES, ShaftAngleComp,
-                                                  VehicleEquationsComp, VehicleEquilibriumComp, VehiclePerformanceComp,
-                                                  vehicle_trim)
+from ..components.trim.vehicle_trim_comps import (
+    ROTOR_CONTROLS,
+    VEHICLE_VARIABLES,
+    ShaftAngleComp,
+    VehicleEquationsComp,
+    VehicleEquilibriumComp,
+    VehiclePerformanceComp,
+    vehicle_trim,
+)
 from ..specs import VehicleSpec
 from ..specs.rotor import airfoil_lift_slope
 from .trimmed_rotor import TrimmedRotorGroup, profile_drag_coefficient, reset_response_states, twist_at_root_and_tip

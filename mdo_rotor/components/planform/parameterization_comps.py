@@ -3,6 +3,8 @@ m, ``twist`` or ``sweep`` rad) at the stations of the analysis it feeds, from it
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 import openmdao.api as om
 
@@ -15,7 +17,8 @@ class _DistributionComp(om.ExplicitComponent):
     """A field at stations ``r_over_R`` (set by the analysis group that adds it) from parameters
     ``PARAMETERS`` (name -> (units of the field or None, size option or None for a scalar))."""
 
-    PARAMETERS: dict = {}
+    PARAMETERS: ClassVar[dict] = {}
+    DEFAULTS: ClassVar[dict] = {}
 
     def initialize(self):
         self.options.declare("field", default="chord", values=tuple(FIELD_UNITS), desc="planform field output")
@@ -72,8 +75,8 @@ class PolynomialDistributionComp(_DistributionComp):
     seed 001's cubic chord (Eq. 27, c/R: ``scale = R``) and twist (Eq. 28, in the field's units,
     rad), or a linear twist with its twist rate (degree 1, ``about = 0``)."""
 
-    PARAMETERS = {"coefficients": ("field", "polynomial coefficients, constant term first")}
-    DEFAULTS = {}
+    PARAMETERS: ClassVar[dict] = {"coefficients": ("field", "polynomial coefficients, constant term first")}
+    DEFAULTS: ClassVar[dict] = {}
 
     def declare_parameter_options(self):
         self.options.declare("degree", types=int, default=3, lower=0, desc="polynomial degree")
@@ -98,10 +101,10 @@ class TaperedChordComp(_DistributionComp):
     """Seed 001's chord: linear taper from the root chord (Eq. 7) times a tip shape (Eq. 20),
     ``parameterizations.tapered_chord``. The defaults give a rectangular blade of the root chord."""
 
-    PARAMETERS = {"root": ("m", "chord at the rotation axis, c_r"), "taper_ratio": (None, "c_t/c_r of the taper"),
+    PARAMETERS: ClassVar[dict] = {"root": ("m", "chord at the rotation axis, c_r"), "taper_ratio": (None, "c_t/c_r of the taper"),
                   "tip_length": (None, "alpha, the tip region's length parameter"),
                   "tip_shape": (None, "p, the tip shape parameter (0: no tip shaping)")}
-    DEFAULTS = {"root": 0.1, "taper_ratio": 1.0, "tip_length": 0.01, "tip_shape": 0.0}
+    DEFAULTS: ClassVar[dict] = {"root": 0.1, "taper_ratio": 1.0, "tip_length": 0.01, "tip_shape": 0.0}
 
     def setup(self):
         if self.options["field"] != "chord":
@@ -115,9 +118,9 @@ class TaperedChordComp(_DistributionComp):
 class PowerTwistComp(_DistributionComp):
     """Seed 001's twist, Eq. 21: ``theta_r (1 + x^delta (tau - 1))`` (``parameterizations.power_twist``)."""
 
-    PARAMETERS = {"root": ("rad", "twist at the rotation axis, theta_r"),
+    PARAMETERS: ClassVar[dict] = {"root": ("rad", "twist at the rotation axis, theta_r"),
                   "tip_ratio": (None, "tau = theta_t/theta_r"), "exponent": (None, "delta: 1 linear")}
-    DEFAULTS = {"root": 0.0, "tip_ratio": 0.0, "exponent": 1.0}
+    DEFAULTS: ClassVar[dict] = {"root": 0.0, "tip_ratio": 0.0, "exponent": 1.0}
 
     def setup(self):
         if self.options["field"] == "chord":
@@ -132,8 +135,8 @@ class LiftingLineSweepComp(_DistributionComp):
     """Sweep of a polynomial quarter-chord line, seed 001 Eqs. 29-31
     (``parameterizations.lifting_line_sweep``): ``coefficients`` are eps_1, eps_2, ..."""
 
-    PARAMETERS = {"coefficients": (None, "eps_k of x_c/R = sum_k eps_k (r/R)^k, k from 1")}
-    DEFAULTS = {}
+    PARAMETERS: ClassVar[dict] = {"coefficients": (None, "eps_k of x_c/R = sum_k eps_k (r/R)^k, k from 1")}
+    DEFAULTS: ClassVar[dict] = {}
 
     def declare_parameter_options(self):
         self.options.declare("degree", types=int, default=2, lower=1, desc="degree of the quarter-chord line")
@@ -154,8 +157,8 @@ class PiecewiseLinearComp(_DistributionComp):
     """Values at ``control_points`` (r/R) joined by straight lines, extended linearly beyond the
     first and last (``parameterizations.piecewise_linear``); constant partials."""
 
-    PARAMETERS = {"control_values": ("field", "values at the control points")}
-    DEFAULTS = {}
+    PARAMETERS: ClassVar[dict] = {"control_values": ("field", "values at the control points")}
+    DEFAULTS: ClassVar[dict] = {}
 
     def declare_parameter_options(self):
         self.options.declare("control_points", types=np.ndarray, desc="r/R of the control points, increasing")

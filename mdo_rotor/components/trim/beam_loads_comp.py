@@ -6,7 +6,7 @@ import numpy as np
 
 from ...utils import stationwise
 from ..dynamics import periodic_response as pr
-from ..dynamics.beam_fe import DOF_PER_NODE, PHI, V, VP, W, WP
+from ..dynamics.beam_fe import DOF_PER_NODE, PHI, VP, WP, V, W
 from .rotor_loads_comp import RotorLoadsComp
 
 BEAM_LOADS = ("axial_force", "chordwise_shear", "flapwise_shear", "torque", "flap_moment", "lag_moment")

@@ -7,9 +7,13 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_totals
 
 from mdo_rotor.components.planform import parameterizations as kernels
-from mdo_rotor.components.planform.parameterization_comps import (LiftingLineSweepComp, PiecewiseLinearComp,
-                                                                  PolynomialDistributionComp, PowerTwistComp,
-                                                                  TaperedChordComp)
+from mdo_rotor.components.planform.parameterization_comps import (
+    LiftingLineSweepComp,
+    PiecewiseLinearComp,
+    PolynomialDistributionComp,
+    PowerTwistComp,
+    TaperedChordComp,
+)
 from mdo_rotor.models.rotor_performance import RotorPerformanceGroup
 from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
 from mdo_rotor.specs import load
