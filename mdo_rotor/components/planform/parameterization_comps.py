@@ -15,7 +15,9 @@ FIELD_UNITS = {"chord": "m", "twist": "rad", "sweep": "rad"}
 
 class _DistributionComp(om.ExplicitComponent):
     """A field at stations ``r_over_R`` (set by the analysis group that adds it) from parameters
-    ``PARAMETERS`` (name -> (units of the field or None, size option or None for a scalar))."""
+    ``PARAMETERS`` (name -> (units: ``"field"`` for the field's own, a unit string or None for
+    nondimensional; description)), with ``DEFAULTS`` overridden by the option ``values``; sizes
+    from :meth:`parameter_sizes`."""
 
     PARAMETERS: ClassVar[dict] = {}
     DEFAULTS: ClassVar[dict] = {}
