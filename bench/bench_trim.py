@@ -40,11 +40,11 @@ def build(approx: bool = False) -> om.Problem:
     rotor = load("murugan2005_rotor")
     problem = om.Problem(reports=False)
     model = problem.model
-    model.add_subsystem("blade", UniformBladeComp(num_elements=10, reference_mass=6.46, radius=rotor.radius,
-                                                  rotor_speed=rotor.rotor_speed, gyration_radius=0.0283),
-                        promotes=["*"])
+    blade = UniformBladeComp(num_elements=10, reference_mass=6.46, radius=rotor.radius, rotor_speed=rotor.rotor_speed,
+                             gyration_radius=0.0283)
     model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=24, num_elements=10, num_radial=10,
-                                                   mode_counts={"flap": 4, "lag": 4, "torsion": 2}, inflow="linear"),
+                                                   mode_counts={"flap": 4, "lag": 4, "torsion": 2}, inflow="linear",
+                                                   structure=blade),
                         promotes=["*"])
     for name in DESIGN:
         model.add_design_var(name, lower=0.5 * TABLE_1[name], upper=2.0 * TABLE_1[name])

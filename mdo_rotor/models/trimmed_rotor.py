@@ -7,16 +7,15 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.aerodynamics.inflow_comps import INFLOW_MODELS, FlightStateComp, InflowStatesComp
-from ..components.dynamics import beam_fe
-from ..components.dynamics.blade_modes_comp import PROPERTY_UNITS, BladeModesComp
+from ..components.dynamics.blade_modes_comp import BladeModesComp
 from ..components.dynamics.blade_response_comp import PLANFORM_UNITS, BladeResponseComp
 from ..components.dynamics.floquet_stability_comp import FloquetStabilityComp
 from ..components.dynamics.modal_coefficients_comp import ModalCoefficientsComp
-from ..components.dynamics.modes import element_properties
 from ..components.dynamics.periodic_response import aero_stations, planform
 from ..components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp, rigid_mode_types
 from ..components.planform.parameterization_comps import add_parameterizations
-from ..components.structures.blade_properties import blade_properties
+from ..components.structures.blade_mass_comp import BladeMassComp
+from ..components.structures.blade_properties_comp import add_sections
 from ..components.trim import classical
 from ..components.trim.beam_loads_comp import BeamLoadsComp
 from ..components.trim.envelope import EnvelopeMarginsComp
@@ -112,6 +111,9 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("newton_maxiter", types=int, default=30, desc="Newton iterations")
         self.options.declare("planform", types=dict, default={}, recordable=False,
                              desc="field (chord, twist, sweep) -> parameterization component feeding it")
+        self.options.declare("structure", default=None, allow_none=True, recordable=False,
+                             desc="section model component whose outputs are element properties "
+                                  "(components.structures); the rest from the rotor file")
 
     def setup(self):
         rotor = self.options["rotor"]
@@ -121,21 +123,12 @@ class TrimmedRotorGroup(om.Group):
         self.trimmed = trim
         n_e = self.options["num_elements"]
         self.rigid = rotor.blade.rigid
-        mesh = beam_fe.uniform_mesh(rotor.structural_root, rotor.radius, n_e, lambda r: rotor.twist(r / rotor.radius))
         if self.rigid:
             types = rigid_mode_types(rotor.hub.type)
             self.num_modes = len(types)
-            self.properties = {"mass_per_length": blade_properties(rotor, mesh.midpoints / rotor.radius)["mass_per_length"]}
         else:
             counts = self.options["mode_counts"]
             self.num_modes = sum(counts.values()) if counts else self.options["num_modes"]
-            self.properties = element_properties(rotor, mesh)
-        loads_extra = {"cg_offset": np.zeros(n_e), "polar_inertia_per_length": np.zeros(n_e)}
-        props = blade_properties(rotor, mesh.midpoints / rotor.radius)
-        for name in loads_extra:
-            if props.get(name) is not None:
-                loads_extra[name] = np.asarray(props[name], dtype=float)
-        self.loads_properties = {**loads_extra, "mass_per_length": np.asarray(props["mass_per_length"], dtype=float)}
         self.solidity = self.options["solidity"] or rotor.solidity()
 
         self.num_azimuth = self.options["num_azimuth"] or max(6 * rotor.num_blades, 12)
@@ -145,6 +138,8 @@ class TrimmedRotorGroup(om.Group):
         if self.options["planform"]:
             self.parameterized = add_parameterizations(self.add_subsystem("planform", om.Group(), promotes=["*"]),
                                                        self.options["planform"], x)
+        self.structure_outputs = add_sections(self.add_subsystem("sections", om.Group(), promotes=["*"]), rotor,
+                                              self.options["structure"], n_e, x)
         structure = None
         speed_trimmed = "rotor_speed" in trim
         if self.num_modes:
@@ -193,6 +188,8 @@ class TrimmedRotorGroup(om.Group):
         if self.options["stability"] and self.num_modes:
             self._add_stability(speed_trimmed)
         self._add_after_trim()
+        self.add_subsystem("mass", BladeMassComp(rotor=rotor, num_elements=n_e,
+                                                 stress="structural_area" in self.structure_outputs), promotes=["*"])
         # Margins of the controls (and a vehicle's attitudes) to the limits of the files: >= 0
         # inside the envelope; the analyses report a trim with a negative margin as unconverged.
         vehicle = self.options["vehicle"] if "vehicle" in self.options else None
@@ -247,13 +244,29 @@ class TrimmedRotorGroup(om.Group):
     def _add_after_trim(self):
         """Post-processing of the converged trim (none here)."""
 
+    def mode_index(self, kind: str, order: int = 1) -> int:
+        """Index in ``frequencies_per_rev`` (and the modal outputs) of the ``order``-th mode of
+        ``kind`` (flap, lag, torsion), e.g. ``mode_index("flap", 2)`` for a window constraint on the
+        second flap frequency. Known at set-up with ``mode_counts`` or ``track_modes`` (or for a
+        rigid blade), otherwise after a run."""
+        found = [k for k, t in enumerate(self.mode_types) if t == kind]
+        if order < 1 or len(found) < order:
+            raise ValueError(f"the modal basis has {len(found)} {kind} modes, not {order}")
+        return found[order - 1]
+
     @property
     def mode_types(self) -> tuple:
-        """Dominant motion of each mode (after a run)."""
+        """Flap, lag or torsion of each mode: of the reference blade with ``track_modes``, the
+        types in ``mode_counts``, a rigid blade's, or else each mode's dominant motion (after a
+        run)."""
         if not self.num_modes:
             return ()
+        counts = self.options["mode_counts"]
         path = "coupled.structure.modes" if "rotor_speed" in self.trimmed else "structure.modes"
-        return tuple(self._get_subsystem(path).mode_types)
+        comp = self._get_subsystem(path)
+        if counts and not self.rigid and getattr(comp, "reference", None) is None:
+            return tuple(kind for kind in ("flap", "lag", "torsion") for _ in range(counts.get(kind, 0)))
+        return tuple(comp.mode_types)
 
     def configure(self):
         rotor, trim = self.options["rotor"], self.trimmed
@@ -265,10 +278,6 @@ class TrimmedRotorGroup(om.Group):
         for name, value in planform(rotor, stations).items():
             if name not in self.parameterized:
                 self.set_input_defaults(name, value, units=PLANFORM_UNITS[name][0])
-        # Element properties default to the rotor's own: those the modes need and those the loads
-        # need (mass, c.g. offset, polar inertia, also for a rigid blade).
-        for name, value in {**self.properties, **self.loads_properties}.items():
-            self.set_input_defaults(name, np.asarray(value, dtype=float), units=PROPERTY_UNITS[name][0])
         if self.options["inflow"] == "prescribed":
             for name in ("inflow_0", "inflow_sin", "inflow_cos"):
                 self.set_input_defaults(name, 0.0)

@@ -234,11 +234,10 @@ def _build_problem(quick: bool, name: str) -> om.Problem:
     grid = discretisation(quick)
     problem = om.Problem(name=_unique(name), reports=False)
     model = problem.model
-    model.add_subsystem("blade", UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_MASS,
-                                                  radius=rotor.radius, rotor_speed=rotor.rotor_speed,
-                                                  gyration_radius=GYRATION_RADIUS), promotes=["*"])
+    blade = UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_MASS, radius=rotor.radius,
+                             rotor_speed=rotor.rotor_speed, gyration_radius=GYRATION_RADIUS)
     group = TrimmedVehicleGroup(vehicle=vehicle, inflow="linear", unsteady=True, stability=True,
-                                mode_counts=MODE_COUNTS, **grid)
+                                mode_counts=MODE_COUNTS, structure=blade, **grid)
     model.add_subsystem("rotor", group, promotes=["*"])
     force, moment = load_reference()
     model.add_subsystem("indices", HubLoadIndexComp(max_harmonic=2 * rotor.num_blades, force_reference=force,

@@ -131,7 +131,8 @@ def test_total_derivatives_through_the_trim():
     problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=5, num_elements=4,
                                                            mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
                                 promotes=["*"])
-    for name in ("EI_flap", "EI_lag", "GJ", "mass_per_length", "flight_speed", "shaft_angle"):
+    for name in ("EI_flap_values", "EI_lag_values", "GJ_values", "mass_per_length_values", "flight_speed",
+                 "shaft_angle"):
         problem.model.add_design_var(name)
     problem.model.add_objective("power")
     problem.model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2, 4 * 6 + 4], flat_indices=True, upper=1e6)
@@ -217,7 +218,7 @@ def test_elastic_rotor_autorotates_with_free_rotor_speed_and_its_totals():
     problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, trim={**cyclic, "rotor_speed": "torque"}, **small),
                                 promotes=["*"])
     problem.model.add_design_var("collective")
-    problem.model.add_design_var("EI_lag")
+    problem.model.add_design_var("EI_lag_values")
     problem.model.add_objective("thrust")
     problem.model.add_constraint("rotor_speed", lower=0.0)
     problem.setup()

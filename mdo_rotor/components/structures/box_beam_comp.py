@@ -46,7 +46,14 @@ class BoxBeamComp(om.ExplicitComponent):
     (one layup per wall, ``num_plies`` plies, angles in each wall's contour frame, outer to inner);
     an isotropic ``material`` takes ``wall_thickness`` per wall. Walls are ordered
     ``top, right, bottom, left`` (``left`` is the forward web). Partials by station-wise complex step.
+
+    With one station per beam element it is a section model of a trimmed rotor
+    (``TrimmedRotorGroup(structure=...)``): its outputs named in ``ELEMENT_OUTPUTS`` feed the modes
+    and the loads (offsets forward of the shear centre, the elastic axis).
     """
+
+    ELEMENT_OUTPUTS = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
+                       "tension_center_offset")
 
     def initialize(self):
         self.options.declare("num_stations", types=int, default=1, lower=1, desc="spanwise stations")

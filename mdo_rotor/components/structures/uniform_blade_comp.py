@@ -19,6 +19,8 @@ class UniformBladeComp(om.ExplicitComponent):
     partials.
     """
 
+    ELEMENT_OUTPUTS = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length")
+
     def initialize(self):
         self.options.declare("num_elements", types=int, lower=1, desc="structural elements")
         self.options.declare("reference_mass", types=float, desc="m0 (kg/m)")

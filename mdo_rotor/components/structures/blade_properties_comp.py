@@ -1,0 +1,125 @@
+"""The blade's element properties as the outputs of section models: the rotor file's own
+(``BladePropertiesComp``), and what every section model of a trimmed rotor shares."""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ...specs import RotorSpec
+from ...utils.stationwise import linear_interpolation_matrix
+from ..dynamics import beam_fe
+from ..dynamics.blade_modes_comp import PROPERTY_UNITS
+from .blade_properties import blade_properties
+
+ELEMENT_PROPERTIES = beam_fe.PROPERTY_NAMES        # what the modes and the loads take, per element
+RIGID_PROPERTIES = ("mass_per_length", "cg_offset", "polar_inertia_per_length")
+
+
+def element_midpoints(rotor, num_elements: int) -> np.ndarray:
+    """Midpoint radii (m) of the equal beam elements from the structural root to the tip."""
+    return beam_fe.uniform_mesh(rotor.structural_root, rotor.radius, num_elements).midpoints
+
+
+def file_element_properties(rotor, num_elements: int, names) -> dict:
+    """The rotor file's ``names`` at the element midpoints (offsets zero where it gives none)."""
+    props = blade_properties(rotor, element_midpoints(rotor, num_elements) / rotor.radius)
+    return {name: np.zeros(num_elements) if props.get(name) is None else np.asarray(props[name], dtype=float)
+            for name in names}
+
+
+class BladePropertiesComp(om.ExplicitComponent):
+    """The rotor file's blade at the element midpoints as a section model: input
+    ``<property>_values`` (one value per element, defaulting to the file's) is output
+    ``<property>``, with unit partials. The default section model of the trimmed rotor, so the
+    element properties reach the modes through the graph and can be optimized element by element;
+    other section models (box beams, the two-cell spar, seed 001's generic stiffness, seed 002's
+    uniform blade) replace some or all of its outputs.
+    """
+
+    def initialize(self):
+        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with blade properties")
+        self.options.declare("num_elements", types=int, lower=1, desc="structural elements")
+        self.options.declare("properties", types=tuple, default=ELEMENT_PROPERTIES,
+                             desc="element properties to output")
+
+    def setup(self):
+        rotor, n = self.options["rotor"], self.options["num_elements"]
+        unknown = set(self.options["properties"]) - set(PROPERTY_UNITS)
+        if unknown:
+            raise ValueError(f"{self.msginfo}: unknown element properties {sorted(unknown)}")
+        values = file_element_properties(rotor, n, self.options["properties"])
+        rows = np.arange(n)
+        for name, value in values.items():
+            units, desc = PROPERTY_UNITS[name]
+            self.add_input(f"{name}_values", val=value, units=units, desc=f"{desc} of every element (design value)")
+            self.add_output(name, val=value, units=units, desc=f"{desc} of every element")
+            self.declare_partials(name, f"{name}_values", rows=rows, cols=rows, val=1.0)
+
+    def compute(self, inputs, outputs):
+        for name in self.options["properties"]:
+            outputs[name] = inputs[f"{name}_values"]
+
+
+class ChordScaledSection:
+    """Options and the chord map of section models that follow the planform's chord: ``rotor``,
+    ``num_elements`` and ``chord_stations`` (r/R of the ``chord`` input, the aerodynamic stations)
+    are set by the trimmed rotor group when left None."""
+
+    @staticmethod
+    def declare_chord_options(options):
+        options.declare("rotor", types=RotorSpec, default=None, allow_none=True, recordable=False,
+                        desc="rotor (set by the analysis group)")
+        options.declare("num_elements", types=int, default=None, allow_none=True, desc="structural elements")
+        options.declare("chord_stations", types=np.ndarray, default=None, allow_none=True,
+                        desc="r/R of the chord input (set by the analysis group)")
+
+    def chord_map(self):
+        """Matrix from the chord at ``chord_stations`` to the chord at the element midpoints."""
+        rotor, n, stations = (self.options[k] for k in ("rotor", "num_elements", "chord_stations"))
+        if rotor is None or n is None or stations is None:
+            raise ValueError(f"{self.msginfo}: rotor, num_elements and chord_stations are needed; add it to a "
+                             "trimmed rotor group (structure=...) or set them")
+        return linear_interpolation_matrix(stations, element_midpoints(rotor, n) / rotor.radius)
+
+
+def segment_overlap(rotor, num_elements: int, num_segments: int) -> np.ndarray:
+    """Share (elements, segments) of each element's length in each of ``num_segments`` equal
+    segments from the structural root to the tip: segment values (a nonstructural mass per
+    length) become element values that keep every segment's total."""
+    edges_e = np.linspace(rotor.structural_root, rotor.radius, num_elements + 1)
+    edges_s = np.linspace(rotor.structural_root, rotor.radius, num_segments + 1)
+    low = np.maximum(edges_e[:-1, None], edges_s[None, :-1])
+    high = np.minimum(edges_e[1:, None], edges_s[None, 1:])
+    return np.clip(high - low, 0.0, None) / np.diff(edges_e)[:, None]
+
+
+def add_sections(group, rotor, model, num_elements: int, chord_stations) -> tuple:
+    """The section models of a trimmed rotor in ``group``: ``model`` (a component with the class
+    attribute ``ELEMENT_OUTPUTS``, the element properties it outputs; None for none) and a
+    :class:`BladePropertiesComp` for the element properties the modes and the loads need that it
+    leaves out (all of them without a model). A model with the options ``rotor``,
+    ``num_elements`` and ``chord_stations`` left None gets the rotor's. Returns the names the
+    model outputs (with ``structural_area`` when it gives one)."""
+    rigid = rotor.blade.rigid
+    needed = RIGID_PROPERTIES if rigid else ELEMENT_PROPERTIES
+    provided = ()
+    if model is not None:
+        provided = getattr(model, "ELEMENT_OUTPUTS", None)
+        if provided is None:
+            raise ValueError(f"structure model {type(model).__name__} does not declare ELEMENT_OUTPUTS, the "
+                             "element properties it gives")
+        for name, value in (("rotor", rotor), ("num_elements", num_elements), ("chord_stations", chord_stations)):
+            if name in model.options and model.options[name] is None:
+                model.options[name] = np.asarray(value, dtype=float) if name == "chord_stations" else value
+        group.add_subsystem("model", model, promotes=["*"])
+        if getattr(model, "PROVIDES_AREA", False):
+            provided = (*provided, "structural_area")
+    rest = tuple(name for name in needed if name not in provided)
+    if not rigid and "polar_inertia_per_length" in rest and \
+            blade_properties(rotor, np.array([0.5]))["polar_inertia_per_length"] is None:
+        raise ValueError(f"rotor '{rotor.name}' gives no polar inertia, which torsion needs")
+    if rest:
+        group.add_subsystem("file", BladePropertiesComp(rotor=rotor, num_elements=num_elements, properties=rest),
+                            promotes=["*"])
+    return provided

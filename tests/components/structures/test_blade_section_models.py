@@ -1,0 +1,157 @@
+"""Section models of the trimmed rotor: the rotor file's properties, seed 001's generic-stiffness
+blade (Eqs. 9-16) and chord-scaled two-cell spar (Eq. 19), the blade's mass properties, and their
+partials."""
+
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_totals
+
+from mdo_rotor.components.structures.blade_mass_comp import BladeMassComp
+from mdo_rotor.components.structures.blade_properties import blade_properties
+from mdo_rotor.components.structures.blade_properties_comp import (BladePropertiesComp, element_midpoints,
+                                                                   segment_overlap)
+from mdo_rotor.components.structures.generic_stiffness_comp import GenericStiffnessBladeComp
+from mdo_rotor.components.structures.two_cell_blade_comp import TwoCellBladeComp
+from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
+from mdo_rotor.specs import load
+from mdo_rotor.utils.testing import check_partials, run_component
+
+LB_FT2 = 4.4482216 * 0.3048**2          # lbf ft^2 in N m^2
+
+
+def test_file_properties_pass_through_with_unit_partials():
+    rotor = load("murugan2005_rotor")
+    problem = check_partials(BladePropertiesComp(rotor=rotor, num_elements=4), {})
+    x = element_midpoints(rotor, 4) / rotor.radius
+    assert problem.get_val("EI_flap") == pytest.approx(blade_properties(rotor, x)["EI_flap"], rel=1e-15)
+
+
+def test_segment_overlap_keeps_segment_totals():
+    """Each segment's length is shared out among the elements exactly, whether or not the element
+    edges fall on the segment edges."""
+    rotor = load("chattopadhyay_gbh_study_a_rotor")
+    for elements in (6, 7, 12):
+        overlap = segment_overlap(rotor, elements, 6)
+        length = (rotor.radius - rotor.structural_root) / elements
+        assert overlap.sum(axis=1) == pytest.approx(np.ones(elements))
+        assert (overlap * length).sum(axis=0) == pytest.approx(np.full(6, (rotor.radius - rotor.structural_root) / 6))
+
+
+def generic(rotor, **options):
+    from mdo_rotor.specs import load as load_spec
+    titanium = load_spec("titanium_6al4v")
+    stations = np.linspace(0.15, 0.95, 5)
+    return GenericStiffnessBladeComp(rotor=rotor, num_elements=6, chord_stations=stations, material=titanium,
+                                     **options), stations
+
+
+def test_generic_stiffness_blade_reproduces_the_reference_area_and_weight():
+    """Seed 001 Study A (digest section 3.1): titanium (E = 16.5 Msi), EI_xx + EI_zz = 10277 + 354
+    lb ft^2 and k_r = 0.27 ft give A = 6.14e-5 ft^2 at the root of an untapered blade, whose walls
+    weigh 0.017 lb/ft; with taper 0.5 the tip stiffness falls with cbar^4 and the area with cbar^2."""
+    rotor = load("chattopadhyay_gbh_study_a_rotor")
+    comp, stations = generic(rotor)
+    c_r = float(rotor.chord(0.0))
+    inputs = {"chord": np.full(5, c_r), "chord_root": c_r, "EI_flap_root": 354 * LB_FT2, "EI_lag_root": 10277 * LB_FT2,
+              "GJ_root": 261 * LB_FT2, "gyration_radius_root": 0.27 * 0.3048, "nonstructural_mass": np.zeros(6)}
+    problem = run_component(comp, inputs)
+    area_ft2 = problem.get_val("structural_area") / 0.3048**2
+    assert area_ft2 == pytest.approx(np.full(6, 6.14e-5), rel=0.01)
+    weight_lb_ft = problem.get_val("mass_per_length", units="lbm/ft")
+    assert weight_lb_ft == pytest.approx(np.full(6, 0.0173), rel=0.02)
+    tapered, _ = generic(rotor)
+    x = element_midpoints(rotor, 6) / rotor.radius
+    taper = run_component(tapered, {**inputs, "chord": c_r * (1 - 0.5 * stations)})
+    ratio = 1 - 0.5 * x
+    assert taper.get_val("EI_flap") / (354 * LB_FT2) == pytest.approx(ratio**4, rel=1e-12)
+    assert taper.get_val("structural_area") / problem.get_val("structural_area") == pytest.approx(ratio**2, rel=1e-12)
+
+
+def test_generic_stiffness_partials():
+    rotor = load("chattopadhyay_gbh_study_a_rotor")
+    comp, stations = generic(rotor)
+    rng = np.random.default_rng(7)
+    check_partials(comp, {"chord": 0.14 * (1 - 0.3 * stations), "chord_root": 0.15, "EI_flap_root": 480.0,
+                          "EI_lag_root": 1.4e4, "GJ_root": 350.0, "gyration_radius_root": 0.08,
+                          "nonstructural_mass": rng.uniform(0.5, 1.5, 6)}, atol=1e-9, rtol=1e-9)
+
+
+def two_cell(rotor, n=5):
+    section = rotor.blade.sections[0].section
+    stations = np.linspace(0.2, 0.95, 4)
+    comp = TwoCellBladeComp.from_section(section, float(rotor.chord(0.0)), num_segments=10, rotor=rotor,
+                                         num_elements=n, chord_stations=stations)
+    return comp, stations
+
+
+def test_two_cell_spar_matches_the_files_chord_scaled_sections():
+    """Study B's rotor file scales its two-cell section with the chord (Eq. 19); the spar from the
+    same section with the root thicknesses at the root chord gives the same element properties."""
+    rotor = load("chattopadhyay_gbh_study_b_rotor")
+    comp, stations = two_cell(rotor)
+    problem = run_component(comp, {"chord": rotor.chord(stations)})
+    x = element_midpoints(rotor, 5) / rotor.radius
+    expected = blade_properties(rotor, x)
+    for name in ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
+                 "tension_center_offset", "aerodynamic_center_offset"):
+        assert problem.get_val(name) == pytest.approx(expected[name], rel=1e-9, abs=1e-12), name
+
+
+def test_two_cell_spar_partials():
+    rotor = load("chattopadhyay_gbh_study_b_rotor")
+    comp, stations = two_cell(rotor, n=3)
+    rng = np.random.default_rng(8)
+    masses = comp.options["values"]["nonstructural_mass"] * rng.uniform(0.5, 1.5, (10, 2))
+    check_partials(comp, {"chord": 0.137 * (1 - 0.2 * stations), "chord_root": 0.14,
+                          "member_thickness_root": 1e-3 * rng.uniform(0.6, 1.2, 5), "nonstructural_mass": masses},
+                   atol=1e-8, rtol=1e-8)
+
+
+def test_blade_mass_properties_of_a_uniform_blade():
+    """A uniform blade of mass m per length from e to R: mass m (R - e), polar inertia of N_b
+    blades N_b m (R^3 - e^3)/3, root centrifugal force Omega^2 m (R^2 - e^2)/2 and stress over A."""
+    rotor = load("murugan2005_rotor")
+    m, area, e, R = 6.46, 2.0e-4, rotor.structural_root, rotor.radius
+    problem = check_partials(BladeMassComp(rotor=rotor, num_elements=5, stress=True),
+                             {"mass_per_length": np.full(5, m), "structural_area": np.full(5, area)})
+    omega = rotor.rotor_speed
+    assert problem.get_val("blade_mass")[0] == pytest.approx(m * (R - e), rel=1e-12)
+    assert problem.get_val("rotor_polar_inertia")[0] == pytest.approx(rotor.num_blades * m * (R**3 - e**3) / 3, rel=1e-12)
+    assert problem.get_val("root_centrifugal_force")[0] == pytest.approx(omega**2 * m * (R**2 - e**2) / 2, rel=1e-12)
+    assert problem.get_val("root_centrifugal_stress")[0] == pytest.approx(omega**2 * m * (R**2 - e**2) / 2 / area,
+                                                                          rel=1e-12)
+
+
+def test_trimmed_rotor_with_the_two_cell_spar_and_its_totals():
+    """Study B's rotor trimmed with the spar as its section model: the same frequencies and trim as
+    the rotor file's chord-scaled sections, and totals of thrust, a 4/rev hub load, the
+    frequencies, blade mass, polar inertia and root stress with respect to root thicknesses,
+    nonstructural masses and chord."""
+    rotor = load("chattopadhyay_gbh_study_b_rotor")
+    grid = dict(num_azimuth=20, num_radial=4, num_elements=4, mode_counts={"flap": 2, "lag": 1, "torsion": 1})
+    section = rotor.blade.sections[0].section
+    results = []
+    for structure in (None, TwoCellBladeComp.from_section(section, float(rotor.chord(0.0)), num_segments=2)):
+        problem = om.Problem(reports=False)
+        problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, structure=structure, **grid), promotes=["*"])
+        if structure is not None:
+            problem.model.add_design_var("member_thickness_root", indices=[0, 3])
+            problem.model.add_design_var("nonstructural_mass", indices=[0, 3], flat_indices=True)
+            problem.model.add_design_var("chord", indices=[1])
+            problem.model.add_objective("blade_mass")
+            for name in ("thrust", "frequencies_per_rev", "rotor_polar_inertia", "root_centrifugal_stress"):
+                problem.model.add_constraint(name, upper=1e9)
+            problem.model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2], flat_indices=True, upper=1e6)
+        problem.setup()
+        problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+        problem.set_val("shaft_angle", np.radians(-4.0))
+        problem.set_val("CT_sigma_target", 0.07)
+        problem.run_model()
+        results.append([problem.get_val(name).copy() for name in ("frequencies_per_rev", "collective", "blade_mass")])
+    for file_value, spar_value in zip(*results):
+        assert spar_value == pytest.approx(file_value, rel=1e-7)
+    # Table 3's reference blade weighs 3.18 lb (the file's masses are calibrated to it)
+    assert results[1][2][0] * 2.20462 == pytest.approx(3.18, rel=0.01)
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=2e-4)
