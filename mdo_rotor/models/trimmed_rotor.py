@@ -111,6 +111,8 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("newton_maxiter", types=int, default=30, desc="Newton iterations")
         self.options.declare("planform", types=dict, default={}, recordable=False,
                              desc="field (chord, twist, sweep) -> parameterization component feeding it")
+        self.options.declare("track_modes", types=bool, default=False,
+                             desc="each mode output follows a mode of the rotor file's blade by shape correlation")
         self.options.declare("structure", default=None, allow_none=True, recordable=False,
                              desc="section model component whose outputs are element properties "
                                   "(components.structures); the rest from the rotor file")
@@ -153,7 +155,8 @@ class TrimmedRotorGroup(om.Group):
             else:
                 structure.add_subsystem("modes", BladeModesComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,
                                                                 mode_counts=self.options["mode_counts"],
-                                                                discrete_types=discrete, twist_stations=x),
+                                                                discrete_types=discrete, twist_stations=x,
+                                                                track_modes=self.options["track_modes"]),
                                         promotes=["*"])
             structure.add_subsystem("modal", ModalCoefficientsComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,
                                                                    r_over_R=x), promotes=["*"])

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import openmdao.api as om
+from scipy.optimize import linear_sum_assignment
 
 from dataclasses import replace
 
@@ -34,6 +35,16 @@ class BladeModesComp(om.ExplicitComponent):
     frequencies cross; otherwise the ``num_modes`` lowest modes. Each shape's sign makes its
     dominant tip deflection positive.
 
+    With ``track_modes`` each output follows one mode of the reference blade (the rotor file's
+    properties at its own speed, selected as above) by shape correlation: the modal assurance
+    criterion ``MAC_kj = (phi_k^T M psi_j)^2 / ((phi_k^T M phi_k)(psi_j^T M psi_j))`` (``M`` the
+    reference mass matrix) between the reference shapes ``phi_k`` and the ``3 num_modes`` lowest
+    current shapes ``psi_j``, assigned one to one for the largest total correlation, so that
+    "the second flap mode" stays the same mode when frequencies cross or a coupled mode's
+    dominant motion changes; each shape's sign then follows its reference shape, and
+    ``mode_types`` (and the ``mode_correlation`` output, the MAC of each assignment) report the
+    reference's types.
+
     With ``twist_stations`` (r/R) the built-in twist is the input ``twist`` (rad) at those
     stations, piecewise linear between them and extrapolated linearly to the structural root and
     the tip (the aerodynamic stations of the trimmed rotor, so one twist feeds the airloads and
@@ -58,6 +69,8 @@ class BladeModesComp(om.ExplicitComponent):
                              desc="mode_types as a discrete output (off inside a Newton-solved group)")
         self.options.declare("twist_stations", types=np.ndarray, default=None, allow_none=True,
                              desc="r/R of the twist input (None: the rotor file's twist, no input)")
+        self.options.declare("track_modes", types=bool, default=False,
+                             desc="follow the reference blade's modes by shape correlation (MAC)")
 
     def setup(self):
         rotor, n = self.options["rotor"], self.options["num_elements"]
@@ -86,6 +99,12 @@ class BladeModesComp(om.ExplicitComponent):
         self.add_output("mode_shapes", val=np.zeros((self.num_modes, self.num_dof)),
                         desc="mass-normalized shapes on the DOFs [w, w', v, v', phi] of each node")
         self.mode_types = ("flap",) * self.num_modes
+        self.reference = None
+        if self.options["track_modes"]:
+            self.reference = self._reference_modes()
+            self.mode_types = self.reference[2]
+            self.add_output("mode_correlation", val=np.ones(self.num_modes),
+                            desc="MAC of each output mode with its reference mode")
         if self.options["discrete_types"]:
             self.add_discrete_output("mode_types", val=self.mode_types, desc="dominant motion of each mode")
 
@@ -93,6 +112,8 @@ class BladeModesComp(om.ExplicitComponent):
         wrt = list(PROPERTY_NAMES) + ["rotor_speed"] + (["twist"] if self.twist_map is not None else [])
         for of in ("frequencies", "frequencies_per_rev", "mode_shapes"):
             self.declare_partials(of, wrt)
+        if self.reference is not None:
+            self.declare_partials("mode_correlation", wrt)
 
     def _mesh(self, inputs):
         """The mesh with the element pitch of the twist input (when there is one)."""
@@ -100,11 +121,25 @@ class BladeModesComp(om.ExplicitComponent):
             return self.mesh
         return replace(self.mesh, theta=self.twist_map @ inputs["twist"] + self.options["collective"])
 
-    def _solve(self, inputs):
+    def _reference_modes(self):
+        """Shapes (dof, modes), mass matrix and types of the rotor file's blade at its speed."""
+        from ..structures.blade_properties_comp import file_element_properties
+
+        rotor = self.options["rotor"]
+        reference = file_element_properties(rotor, self.options["num_elements"], PROPERTY_NAMES)
+        reference["rotor_speed"] = np.array([rotor.rotor_speed])
+        if self.twist_map is not None:
+            reference["twist"] = np.asarray(rotor.twist(self.options["twist_stations"]), dtype=float)
+        _, _, _, M, _, shapes, types = self._solve(reference, track=False)
+        return shapes, M, types
+
+    def _solve(self, inputs, track=True):
         properties = {name: inputs[name] for name in PROPERTY_NAMES}
         speed = float(inputs["rotor_speed"][0])
         K, M = beam_fe.assemble(self._mesh(inputs), properties, speed)
         counts = self.options["mode_counts"]
+        if track and self.reference is not None:
+            return self._tracked(properties, speed, K, M)
         wanted = 3 * self.num_modes if counts else self.num_modes
         eigenvalues, shapes, _ = modes.solve(K, M, self.condition, wanted)
         _, types = modes.classify(shapes, M)
@@ -124,12 +159,29 @@ class BladeModesComp(om.ExplicitComponent):
         signs = np.array([np.sign(shapes[tip + _SIGN_DOF[t], j]) or 1.0 for j, t in enumerate(types)])
         return properties, speed, K, M, eigenvalues, shapes * signs, types
 
+    def _tracked(self, properties, speed, K, M):
+        """The current modes that correlate best with the reference modes, in their order."""
+        reference, M_ref, types = self.reference
+        free = K.shape[0] - len(self.condition.fixed)
+        eigenvalues, shapes, _ = modes.solve(K, M, self.condition, min(3 * self.num_modes, free))
+        cross = reference.T @ M_ref @ shapes                                    # (reference, candidates)
+        norms = np.einsum("ik,ij,jk->k", reference, M_ref, reference)[:, None] * \
+            np.einsum("ik,ij,jk->k", shapes, M_ref, shapes)[None, :]
+        mac = cross**2 / norms
+        rows, chosen = linear_sum_assignment(-mac)
+        chosen = chosen[np.argsort(rows)]
+        self.correlation = mac[np.arange(self.num_modes), chosen]
+        signs = np.where(cross[np.arange(self.num_modes), chosen] < 0.0, -1.0, 1.0)
+        return properties, speed, K, M, eigenvalues[chosen], shapes[:, chosen] * signs, types
+
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         _, speed, _, _, eigenvalues, shapes, types = self._solve(inputs)
         frequencies = np.sqrt(np.clip(eigenvalues, 0.0, None))
         outputs["frequencies"] = frequencies
         outputs["frequencies_per_rev"] = frequencies / speed
         outputs["mode_shapes"] = shapes.T
+        if self.reference is not None:
+            outputs["mode_correlation"] = self.correlation
         self.mode_types = types
         if discrete_outputs is not None and self.options["discrete_types"]:
             discrete_outputs["mode_types"] = types
@@ -154,3 +206,18 @@ class BladeModesComp(om.ExplicitComponent):
                 per_rev = per_rev - (frequencies / speed**2)[:, None]
             partials["frequencies_per_rev", name] = per_rev
             partials["mode_shapes", name] = d_shape[name].reshape(self.num_modes * self.num_dof, -1)
+            if self.reference is not None:
+                partials["mode_correlation", name] = self._correlation_partials(shapes, d_shape[name])
+
+    def _correlation_partials(self, shapes, d_shapes):
+        """d MAC_k from the shape derivatives: with c = phi^T M psi, a = phi^T M phi and
+        b = psi^T M psi, d MAC = (2 c b dc - c^2 db)/(a b^2), dc = phi^T M dpsi, db = 2 psi^T M dpsi."""
+        reference, M_ref, _ = self.reference
+        d = d_shapes.reshape(self.num_modes, self.num_dof, -1)                # (modes, dof, parameters)
+        M_phi, M_psi = M_ref @ reference, M_ref @ shapes                       # (dof, modes)
+        c = np.einsum("ik,ik->k", reference, M_psi)
+        a = np.einsum("ik,ik->k", reference, M_phi)
+        b = np.einsum("ik,ik->k", shapes, M_psi)
+        dc = np.einsum("ik,kip->kp", M_phi, d)
+        db = 2.0 * np.einsum("ik,kip->kp", M_psi, d)
+        return (2.0 * (c * b)[:, None] * dc - (c**2)[:, None] * db) / (a * b**2)[:, None]

@@ -128,3 +128,28 @@ def test_missing_mode_type_is_an_analysis_error():
     inputs = random_inputs(rotor, 2)
     with pytest.raises(om.AnalysisError, match="torsion modes"):
         run_component(BladeModesComp(rotor=rotor, num_elements=2, mode_counts={"torsion": 5}), inputs)
+
+
+def test_tracked_modes_follow_the_reference_through_a_frequency_crossing():
+    """Seed 002's soft-inplane blade (first lag 0.74/rev below the first flap 1.15/rev) with its
+    lag stiffness raised fivefold (first lag 1.42/rev): the lowest-mode ordering swaps the two,
+    the tracked outputs keep the reference's order (mode 0 is still the lag mode, MAC above 0.9),
+    and the tracked partials hold."""
+    rotor = load("murugan2005_rotor")
+    n = 6
+    mesh = beam_fe.uniform_mesh(rotor.structural_root, rotor.radius, n)
+    reference = modes.element_properties(rotor, mesh)
+    soft = {**{k: v for k, v in reference.items()}, "rotor_speed": rotor.rotor_speed,
+            "EI_lag": reference["EI_lag"] * 5.0}
+    lowest = run_component(BladeModesComp(rotor=rotor, num_elements=n, num_modes=3), soft)
+    tracked = run_component(BladeModesComp(rotor=rotor, num_elements=n, num_modes=3, track_modes=True), soft)
+    reference_order = run_component(BladeModesComp(rotor=rotor, num_elements=n, num_modes=3, track_modes=True),
+                                    {**reference, "rotor_speed": rotor.rotor_speed})
+    types = tracked.model.comp.mode_types
+    assert types == reference_order.model.comp.mode_types
+    assert lowest.model.comp.mode_types[0] != types[0]            # the lowest mode is no longer the reference's first
+    assert np.all(tracked.get_val("mode_correlation") > 0.9)          # the lag shape changes with the stiffness
+    f_tracked, f_lowest = tracked.get_val("frequencies"), lowest.get_val("frequencies")
+    assert sorted(f_tracked) == pytest.approx(sorted(f_lowest), rel=1e-9)     # the same modes, reordered
+    check_partials(BladeModesComp(rotor=rotor, num_elements=5, mode_counts=COUNTS, track_modes=True),
+                   random_inputs(rotor, 5, 3), method="fd", step=1e-4, step_calc="rel", atol=1e-3, rtol=1e-3)
