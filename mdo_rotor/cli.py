@@ -15,11 +15,11 @@ import traceback
 from pathlib import Path
 
 from . import __version__
-from .commands import catalog, modes, performance, section, stability, study, trim
+from .commands import catalog, modes, n2, performance, section, stability, study, trim
 from .commands.options import EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_NOT_CONVERGED, OneLineParser
 from .specs import DefinitionError
 
-VERBS = (catalog, section, modes, performance, trim, stability, study)
+VERBS = (catalog, section, modes, performance, trim, stability, n2, study)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -353,6 +353,31 @@ def test_stability_bad_input_and_non_convergence():
     assert report["converged"] is False and report["modes"] == []
 
 
+def test_n2_shows_the_whole_graph_with_its_design_inputs(capsys, tmp_path):
+    """The N2 page of the stability analysis holds every discipline (sections, modes, response,
+    loads, trim, stability) and lists the planform and element properties as design inputs."""
+    out = tmp_path / "rotor.html"
+    assert main(["n2", "murugan2005_rotor", "--stability", "--modes", "4", "--out", str(out), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["file"] == str(out) and out.stat().st_size > 10_000 and "N2 diagram" in out.read_text()
+    names = {part for path in report["systems"] for part in path.split(".")}
+    for name in ("sections", "structure", "modes", "coupled", "response", "performance", "trim", "stability", "mass"):
+        assert name in names, name
+    assert {"chord", "twist", "sweep", "EI_flap_values", "mass_per_length_values"} <= set(report["independent_inputs"])
+    assert main(["n2", "murugan2005_helicopter", "--out", str(tmp_path / "vehicle.html")]) == 0
+    assert "written to" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("args, message", [
+    (["n2", "titanium_6al4v"], "takes a rotor or a vehicle"),
+    (["n2", "murugan2005_rotor", "--out", "plot.png"], "give a .html file"),
+    (["n2", "murugan2005_rotor", "--out", "no/such/folder/n2.html"], "does not exist"),
+])
+def test_n2_bad_input(args, message):
+    result = run(*args)
+    assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
+
+
 def test_study_list_names_the_studies(capsys):
     assert main(["study", "list", "--json"]) == 0
     studies = json.loads(capsys.readouterr().out)
