@@ -1,7 +1,21 @@
 """Curated public names of mdo_rotor (as ``openmdao.api`` is for OpenMDAO)."""
 
 from .atmosphere import AtmosphereState, isa
+from .components.dynamics.blade_modes_comp import BladeModesComp
 from .components.dynamics.floquet_stability_comp import FloquetStabilityComp
+from .components.planform.parameterization_comps import (
+    LiftingLineSweepComp,
+    PiecewiseLinearComp,
+    PolynomialDistributionComp,
+    PowerTwistComp,
+    TaperedChordComp,
+)
+from .components.structures.blade_mass_comp import BladeMassComp
+from .components.structures.blade_properties_comp import BladePropertiesComp
+from .components.structures.box_beam_comp import BoxBeamComp
+from .components.structures.generic_stiffness_comp import GenericStiffnessBladeComp
+from .components.structures.two_cell_blade_comp import TwoCellBladeComp
+from .components.structures.uniform_blade_comp import UniformBladeComp
 from .components.surrogates.recorded_cases import fit_recorded_cases
 from .components.surrogates.response_surface import QuadraticResponseSurface, fit_response_surface
 from .components.surrogates.response_surface_comp import ResponseSurfaceComp
@@ -45,7 +59,10 @@ from .specs import (
 from .study_output import StudyOutput, json_ready, study_output
 
 __all__ = [
-    "AnalyticAirfoil", "AtmosphereState", "BladeProperties", "BoxBeamSection", "CaseStatusDOEDriver",
+    "AnalyticAirfoil", "AtmosphereState", "BladeMassComp", "BladeModesComp", "BladeProperties", "BladePropertiesComp",
+    "BoxBeamComp", "BoxBeamSection", "CaseStatusDOEDriver", "GenericStiffnessBladeComp", "LiftingLineSweepComp",
+    "PiecewiseLinearComp", "PolynomialDistributionComp", "PowerTwistComp", "TaperedChordComp", "TwoCellBladeComp",
+    "UniformBladeComp",
     "central_composite_design", "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver",
     "expected_improvement", "fit_recorded_cases", "fit_response_surface", "FlightCondition", "FloquetStabilityComp",
     "global_criterion", "GRGDriver", "HubLoadIndexComp", "isa", "IsotropicMaterial", "json_ready", "ks_envelope",

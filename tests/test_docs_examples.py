@@ -1,0 +1,25 @@
+"""The getting-started page's blade-design example runs as printed and reaches the optimum the page
+describes (4/rev vertical hub force from about 135 N to about 68 N)."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def python_block(page: str, heading: str) -> str:
+    section = (ROOT / page).read_text(encoding="utf-8").split(f"## {heading}", 1)[1].split("\n## ", 1)[0]
+    return re.findall(r"```python\n(.+?)\n```", section, re.S)[0]
+
+
+def test_design_your_own_blade_example(capsys):
+    code = python_block("docs/getting_started.md", "Design your own blade")
+    assert len(code.splitlines()) < 50
+    namespace = {}
+    exec(compile(code, "getting_started.md", "exec"), namespace)     # noqa: S102 - the page's own example
+    problem = namespace["problem"]
+    assert problem.driver.result.success
+    assert problem.get_val("hub_loads_nrev")[4, 2] == pytest.approx(68.0, rel=0.03)
+    assert problem.get_val("power")[0] <= 175e3 * (1 + 1e-6)
