@@ -15,16 +15,6 @@ from openmdao.utils import cs_safe
 PITT_PETERS_MASS = np.diag([128.0 / (75.0 * np.pi), 64.0 / (45.0 * np.pi), 64.0 / (45.0 * np.pi)])
 
 
-def glauert_residual(inflow_ratio, thrust_coefficient, advance_ratio, disk_incidence, induced_factor=1.0):
-    """Momentum-theory inflow residual (Glauert):
-
-        R = lambda - mu tan(alpha) - kappa CT / (2 sqrt(mu^2 + lambda^2)).
-    """
-    total = np.sqrt(advance_ratio**2 + inflow_ratio**2)
-    return (inflow_ratio - advance_ratio * np.tan(disk_incidence)
-            - induced_factor * thrust_coefficient / (2.0 * total))
-
-
 def momentum_residual(induced, inflow_ratio, advance_ratio, thrust_coefficient, induced_factor=1.0):
     """Glauert's momentum balance multiplied through by the mass-flow term:
 
@@ -66,14 +56,6 @@ def drees_coefficients(advance_ratio, inflow_ratio, mean_induced=None):
     total = np.sqrt(advance_ratio**2 + inflow_ratio**2)
     k_x = 4.0 / 3.0 * (np.tan(chi / 2.0) - 1.8 * advance_ratio * total)
     return k_x, -2.0 * advance_ratio
-
-
-def linear_inflow(mean_induced, advance_ratio, inflow_ratio, psi, r_over_R):
-    """lambda_i(psi, r) = lambda_0 (1 + k_x r cos psi + k_y r sin psi), shape (psi, r)."""
-    k_x, k_y = drees_coefficients(advance_ratio, inflow_ratio)
-    psi = np.asarray(psi)[:, None]
-    r = np.asarray(r_over_R)[None, :]
-    return mean_induced * (1.0 + k_x * r * np.cos(psi) + k_y * r * np.sin(psi))
 
 
 def pitt_peters_gain(advance_ratio, inflow_ratio, mean_induced):

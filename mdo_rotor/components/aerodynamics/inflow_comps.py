@@ -1,103 +1,12 @@
-"""Inflow components: uniform momentum (Glauert), linear (Drees), steady Pitt-Peters."""
+"""Inflow of the trimmed rotor: the induced-inflow states of every model (uniform momentum,
+Glauert; linear, Drees; steady Pitt-Peters) and the flight state they see."""
 
 from __future__ import annotations
 
 import numpy as np
 import openmdao.api as om
 
-from ...utils.spectral import azimuths
 from . import inflow
-
-
-class UniformInflowComp(om.ImplicitComponent):
-    """Uniform inflow ratio from Glauert's momentum theory as a residual,
-    ``lambda - mu tan(alpha) - kappa CT/(2 sqrt(mu^2 + lambda^2)) = 0`` (``inflow.glauert_residual``);
-    in hover ``lambda = sqrt(kappa CT/2)``. Analytic partials."""
-
-    def initialize(self):
-        self.options.declare("induced_factor", types=float, default=1.0, lower=0.5, desc="induced power factor kappa")
-
-    def setup(self):
-        self.add_input("CT", val=0.005, desc="thrust coefficient")
-        self.add_input("advance_ratio", val=0.0, desc="advance ratio parallel to the disk")
-        self.add_input("disk_incidence", val=0.0, units="rad", desc="disk plane tilt, positive forward")
-        self.add_output("inflow_ratio", val=0.05, lower=1e-6, desc="inflow ratio, positive down through the disk")
-        self.declare_partials("inflow_ratio", ["inflow_ratio", "CT", "advance_ratio", "disk_incidence"])
-
-    def apply_nonlinear(self, inputs, outputs, residuals):
-        residuals["inflow_ratio"] = inflow.glauert_residual(
-            outputs["inflow_ratio"], inputs["CT"], inputs["advance_ratio"], inputs["disk_incidence"],
-            self.options["induced_factor"])
-
-    def linearize(self, inputs, outputs, partials):
-        lam, ct, mu, alpha = outputs["inflow_ratio"], inputs["CT"], inputs["advance_ratio"], inputs["disk_incidence"]
-        kappa = self.options["induced_factor"]
-        total = np.sqrt(mu**2 + lam**2)
-        partials["inflow_ratio", "inflow_ratio"] = 1.0 + kappa * ct * lam / (2.0 * total**3)
-        partials["inflow_ratio", "CT"] = -kappa / (2.0 * total)
-        partials["inflow_ratio", "advance_ratio"] = -np.tan(alpha) + kappa * ct * mu / (2.0 * total**3)
-        partials["inflow_ratio", "disk_incidence"] = -mu / np.cos(alpha) ** 2
-
-    def guess_nonlinear(self, inputs, outputs, residuals):
-        if not np.all(np.isfinite(outputs["inflow_ratio"])) or outputs["inflow_ratio"][0] <= 0.0:
-            outputs["inflow_ratio"] = np.sqrt(max(inputs["CT"][0], 1e-6) / 2.0)
-
-
-class LinearInflowComp(om.ExplicitComponent):
-    """Drees' linear induced inflow over the disk,
-    ``lambda_i = lambda_0 (1 + k_x r cos psi + k_y r sin psi)`` (``inflow.linear_inflow``), and the
-    total inflow ``lambda = lambda_i + mu tan(alpha)`` at ``num_nodes`` azimuths and the radial
-    stations. Partials by complex step (a few dense scalar columns)."""
-
-    def initialize(self):
-        self.options.declare("num_nodes", types=int, lower=1, desc="equally spaced azimuth points")
-        self.options.declare("r_over_R", types=np.ndarray, desc="radial stations")
-
-    def setup(self):
-        shape = (self.options["num_nodes"], self.options["r_over_R"].size)
-        self.add_input("mean_induced", val=0.05, desc="mean induced inflow lambda_0")
-        self.add_input("inflow_ratio", val=0.05, desc="total mean inflow (wake skew)")
-        self.add_input("advance_ratio", val=0.0, desc="advance ratio")
-        self.add_input("disk_incidence", val=0.0, units="rad", desc="disk plane tilt, positive forward")
-        self.add_output("local_inflow", val=np.zeros(shape), desc="total inflow ratio at each grid point")
-        self.declare_partials("local_inflow", ["mean_induced", "inflow_ratio", "advance_ratio", "disk_incidence"],
-                              method="cs")
-
-    def compute(self, inputs, outputs):
-        psi = azimuths(self.options["num_nodes"])
-        mu = inputs["advance_ratio"][0]
-        induced = inflow.linear_inflow(inputs["mean_induced"][0], mu, inputs["inflow_ratio"][0], psi,
-                                       self.options["r_over_R"])
-        outputs["local_inflow"] = induced + mu * np.tan(inputs["disk_incidence"][0])
-
-
-class PittPetersInflowComp(om.ImplicitComponent):
-    """Steady three-state Pitt-Peters inflow ``[lambda_0, lambda_s, lambda_c] = L(lambda) F`` with
-    the loading ``F = [CT, C_roll, C_pitch]`` (``inflow.pitt_peters_gain``) and the total mean inflow
-    ``lambda = lambda_0 + mu tan(alpha)``; the inflow at a point is
-    ``lambda_0 + lambda_s r sin psi + lambda_c r cos psi + mu tan(alpha)``. The dynamic
-    (apparent-mass) form for stability is ``inflow.PITT_PETERS_MASS``. Partials by complex step."""
-
-    def setup(self):
-        for name, desc in (("CT", "thrust coefficient"), ("C_roll", "lift roll moment coefficient"),
-                           ("C_pitch", "lift pitch moment coefficient"), ("advance_ratio", "advance ratio")):
-            self.add_input(name, val=0.005 if name == "CT" else 0.0, desc=desc)
-        self.add_input("disk_incidence", val=0.0, units="rad", desc="disk plane tilt, positive forward")
-        self.add_output("inflow_states", val=np.array([0.05, 0.0, 0.0]), desc="lambda_0, lambda_s, lambda_c")
-        self.declare_partials("inflow_states", "*", method="cs")
-
-    def apply_nonlinear(self, inputs, outputs, residuals):
-        states = outputs["inflow_states"]
-        mu = inputs["advance_ratio"][0]
-        total = states[0] + mu * np.tan(inputs["disk_incidence"][0])
-        gain = inflow.pitt_peters_gain(mu, total, states[0])
-        loading = np.array([inputs["CT"][0], inputs["C_roll"][0], inputs["C_pitch"][0]], dtype=gain.dtype)
-        residuals["inflow_states"] = states - gain @ loading
-
-    def guess_nonlinear(self, inputs, outputs, residuals):
-        if outputs["inflow_states"][0] <= 0.0:
-            outputs["inflow_states"][0] = np.sqrt(max(inputs["CT"][0], 1e-6) / 2.0)
-
 
 INFLOW_MODELS = ("uniform", "linear", "pitt_peters")
 

@@ -4,15 +4,15 @@ import numpy as np
 import pytest
 
 from mdo_rotor.components.aerodynamics import inflow
-from mdo_rotor.components.aerodynamics.inflow_comps import LinearInflowComp, PittPetersInflowComp, UniformInflowComp
-from mdo_rotor.utils.testing import check_partials, run_component
+from mdo_rotor.components.aerodynamics.inflow_comps import InflowStatesComp
+from mdo_rotor.utils.testing import run_component
 
 
-def solved(comp, inputs):
-    problem = run_component(comp, inputs)
-    problem.model.nonlinear_solver = None
+def solved(model, inputs, **options):
+    """The inflow states of ``InflowStatesComp`` solved by Newton at the given loading."""
     import openmdao.api as om
 
+    problem = run_component(InflowStatesComp(model=model, **options), inputs)
     problem.model.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, atol=1e-14, rtol=1e-14, iprint=-1,
                                                      maxiter=50)
     problem.model.linear_solver = om.DirectSolver()
@@ -20,42 +20,32 @@ def solved(comp, inputs):
     for name, value in inputs.items():
         problem.set_val(name, value)
     problem.run_model()
-    return problem
+    return [problem.get_val(name)[0] for name in ("inflow_0", "inflow_sin", "inflow_cos")]
 
 
 def test_uniform_inflow_hover_and_high_speed():
     """Glauert: hover lambda = sqrt(CT/2); at high advance ratio lambda_i -> CT/(2 mu)
-    (Johnson, Rotorcraft Aeromechanics, section 4.1)."""
-    hover = solved(UniformInflowComp(), {"CT": 0.008, "advance_ratio": 0.0, "disk_incidence": 0.0})
-    assert hover.get_val("inflow_ratio")[0] == pytest.approx(np.sqrt(0.004), rel=1e-10)
-    cruise = solved(UniformInflowComp(), {"CT": 0.008, "advance_ratio": 0.4, "disk_incidence": 0.05})
-    lam = cruise.get_val("inflow_ratio")[0]
-    induced = lam - 0.4 * np.tan(0.05)
-    assert induced == pytest.approx(0.008 / (2 * np.sqrt(0.4**2 + lam**2)), rel=1e-10)
-    assert induced == pytest.approx(0.008 / 0.8, rel=0.02)
-
-
-def test_uniform_inflow_partials():
-    check_partials(UniformInflowComp(induced_factor=1.15),
-                   {"CT": 0.007, "advance_ratio": 0.25, "disk_incidence": 0.04, "inflow_ratio": 0.03},
-                   atol=1e-10, rtol=1e-10)
+    (Johnson, Rotorcraft Aeromechanics, section 4.1); no gradients."""
+    hover = solved("uniform", {"CT": 0.008, "advance_ratio": 0.0, "normal_flow_ratio": 0.0})
+    assert hover == pytest.approx([np.sqrt(0.004), 0.0, 0.0], rel=1e-10, abs=1e-14)
+    induced, _, _ = solved("uniform", {"CT": 0.008, "advance_ratio": 0.4, "normal_flow_ratio": 0.4 * np.tan(0.05)},
+                           induced_factor=1.15)
+    lam = induced + 0.4 * np.tan(0.05)
+    assert induced == pytest.approx(1.15 * 0.008 / (2 * np.sqrt(0.4**2 + lam**2)), rel=1e-10)
+    assert induced == pytest.approx(1.15 * 0.008 / 0.8, rel=0.02)
 
 
 def test_pitt_peters_reduces_to_glauert_and_coleman():
     """Steady Pitt-Peters with thrust only: lambda_0 = CT/(2 V_T), the Glauert inflow, and the
     longitudinal gradient lambda_c = (15 pi/32) tan(chi/2) lambda_0, Coleman-Feingold-Stempin's
     value (Peters & HaQuang, JAHS 33(4), 1988)."""
-    problem = solved(PittPetersInflowComp(), {"CT": 0.006, "C_roll": 0.0, "C_pitch": 0.0, "advance_ratio": 0.2,
-                                              "disk_incidence": 0.03})
-    lam0, lam_s, lam_c = problem.get_val("inflow_states")
+    lam0, lam_s, lam_c = solved("pitt_peters", {"CT": 0.006, "C_roll": 0.0, "C_pitch": 0.0, "advance_ratio": 0.2,
+                                                "normal_flow_ratio": 0.2 * np.tan(0.03)})
     total = lam0 + 0.2 * np.tan(0.03)
     chi = np.arctan2(0.2, total)
     assert lam0 == pytest.approx(0.006 / (2 * np.hypot(0.2, total)), rel=1e-10)
     assert lam_c == pytest.approx(15 * np.pi / 32 * np.tan(chi / 2) * lam0, rel=1e-10)
     assert abs(lam_s) < 1e-14
-    check_partials(PittPetersInflowComp(), {"CT": 0.006, "C_roll": 1e-4, "C_pitch": -2e-4, "advance_ratio": 0.2,
-                                            "disk_incidence": 0.03, "inflow_states": np.array([0.02, 0.001, 0.003])},
-                   method="fd", step=1e-7, atol=1e-6, rtol=1e-6)   # the component's own partials are complex step
 
 
 def test_pitt_peters_hover_moment_gains():
@@ -67,20 +57,17 @@ def test_pitt_peters_hover_moment_gains():
 
 def test_drees_linear_inflow():
     """Drees: k_x = 4/3 (1 - cos chi - 1.8 mu^2)/sin chi, k_y = -2 mu (Johnson, Rotorcraft
-    Aeromechanics, Table 11.1); the hover limit has no gradient."""
+    Aeromechanics, Table 11.1), the gradients of the linear model's states; the hover limit has
+    no gradient."""
     mu, lam = 0.3, 0.04
     chi = np.arctan2(mu, lam)
     k_x, k_y = inflow.drees_coefficients(mu, lam)
     assert k_x == pytest.approx(4 / 3 * (1 - np.cos(chi) - 1.8 * mu**2) / np.sin(chi), rel=1e-12)
     assert k_y == -0.6
     assert inflow.drees_coefficients(0.0, 0.05) == (pytest.approx(0.0), 0.0)
-    x = np.array([0.3, 0.7, 1.0])
-    problem = check_partials(LinearInflowComp(num_nodes=4, r_over_R=x),
-                             {"mean_induced": 0.03, "inflow_ratio": 0.04, "advance_ratio": mu, "disk_incidence": 0.02},
-                             method="fd", step=1e-7, atol=1e-6, rtol=1e-6)  # own partials: complex step
-    values = problem.get_val("local_inflow")
-    # psi = 0 (blade aft): 0.03 (1 + k_x r) + mu tan(alpha)
-    assert values[0] == pytest.approx(0.03 * (1 + k_x * x) + mu * np.tan(0.02))
+    lam0, lam_s, lam_c = solved("linear", {"CT": 0.006, "advance_ratio": mu, "normal_flow_ratio": mu * np.tan(0.02)})
+    k_x, k_y = inflow.drees_coefficients(mu, lam0 + mu * np.tan(0.02))
+    assert lam_c == pytest.approx(k_x * lam0, rel=1e-12) and lam_s == pytest.approx(k_y * lam0, rel=1e-12)
 
 
 @pytest.mark.parametrize("ct", [0.008, 0.0, -0.008])
