@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ..components.aerodynamics.camber_actuation_comp import CamberActuationComp
 from ..components.aerodynamics.inflow_comps import INFLOW_MODELS, FlightStateComp, InflowStatesComp
 from ..components.dynamics.blade_modes_comp import BladeModesComp
 from ..components.dynamics.blade_response_comp import PLANFORM_UNITS, BladeResponseComp
@@ -66,7 +67,8 @@ class TrimmedRotorGroup(om.Group):
     ``mass_per_length``, ``polar_inertia_per_length``, ``cg_offset``,
     ``tension_center_offset``, one value per structural element, defaulting to the rotor's own),
     ``flight_speed``, ``density``, ``speed_of_sound``, the untrimmed controls, the targets, and
-    with ``camber`` the fields ``camber``, ``camber_rate``. Promoted outputs: the trimmed
+    with ``camber`` the fields ``camber``, ``camber_rate`` (or, with ``camber_actuation``, a
+    :class:`CamberActuationComp` on the analysis grid, its ``amplitude`` and ``phase``). Promoted outputs: the trimmed
     controls, ``thrust``, ``H_force``, ``Y_force``, ``roll_moment``, ``pitch_moment``, ``torque``,
     ``power``, ``CT``, ``CT_sigma``, ``CP``, ``CP_sigma``, ``CQ_sigma``, ``propulsive_force``,
     ``lift``, ``flapping`` (beta_0, beta_1c, beta_1s), ``hub_loads_nrev``, ``hub_loads_cos``,
@@ -92,6 +94,8 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("induced_factor", types=float, default=1.0, desc="induced power factor")
         self.options.declare("trim", types=dict, default=WIND_TUNNEL_TRIM, desc="control -> target")
         self.options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
+        self.options.declare("camber_actuation", default=None, allow_none=True, recordable=False,
+                             desc="CamberActuationComp feeding camber and camber_rate (with camber)")
         self.options.declare("unsteady", types=bool, default=False,
                              desc="attached-flow unsteady aerodynamics (lag states of the circulatory lift)")
         self.options.declare("tip_loss_factor", types=float, default=0.97, lower=0.8, upper=1.0,
@@ -163,9 +167,14 @@ class TrimmedRotorGroup(om.Group):
         if structure is not None and not speed_trimmed:
             self.add_subsystem("structure", structure, promotes=["*"])
 
+        actuation = self._camber_actuation(x)
+        if actuation is not None and not speed_trimmed:
+            self.add_subsystem("actuation", actuation, promotes=["*"])
         coupled = self.add_subsystem("coupled", _CoupledTrim(owner=self), promotes=["*"])
         if structure is not None and speed_trimmed:
             coupled.add_subsystem("structure", structure, promotes=["*"])
+        if actuation is not None and speed_trimmed:      # the actuation rate follows the trimmed speed
+            coupled.add_subsystem("actuation", actuation, promotes=["*"])
         coupled.add_subsystem("flight", FlightStateComp(radius=rotor.radius), promotes=["*"])
         if self.options["inflow"] != "prescribed":
             coupled.add_subsystem("inflow", InflowStatesComp(model=self.options["inflow"],
@@ -210,6 +219,20 @@ class TrimmedRotorGroup(om.Group):
         coupled.linear_solver = om.DirectSolver(assemble_jac=True)
         # Outside the coupled group the model is feed-forward (structure -> coupled -> vibratory):
         # one pass of the default LinearRunOnce carries total derivatives through it.
+
+    def _camber_actuation(self, stations):
+        """The ``camber_actuation`` component on this analysis' grid (its ``num_nodes`` and
+        ``r_over_R`` are the collocation azimuths and the aerodynamic stations), or None."""
+        actuation = self.options["camber_actuation"]
+        if actuation is None:
+            return None
+        if not self.options["camber"]:
+            raise ValueError("camber_actuation feeds the camber inputs: set camber=True")
+        if not isinstance(actuation, CamberActuationComp):
+            raise ValueError(f"camber_actuation must be a CamberActuationComp, not {type(actuation).__name__}")
+        actuation.options["num_nodes"] = self.num_azimuth
+        actuation.options["r_over_R"] = np.asarray(stations, dtype=float)
+        return actuation
 
     def _add_stability(self, speed_trimmed):
         """Floquet analysis of the converged response and smooth (K-S) minima of its damping

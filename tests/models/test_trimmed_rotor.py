@@ -234,25 +234,19 @@ def test_elastic_rotor_autorotates_with_free_rotor_speed_and_its_totals():
 
 def test_camber_actuation_reaches_the_hub_loads():
     """Seed 003's design variables: a 3/rev camber actuation of an outboard segment
-    (CamberActuationComp on the analysis' aerodynamic stations) changes the 4/rev hub loads of
+    (CamberActuationComp in the group, on the analysis' grid) changes the 4/rev hub loads of
     the HART II rotor trimmed to 3,100 N, their phasors by an amount proportional to the (small)
     amplitude, and a zero amplitude leaves them as without camber."""
     from mdo_rotor.components.aerodynamics.camber_actuation_comp import CamberActuationComp
-    from mdo_rotor.components.dynamics.periodic_response import aero_stations
 
     rotor = load("kumar2010_hart2_rotor")
-    x, _ = aero_stations(rotor, 10)
     trim = {"collective": "thrust", "cyclic_cos": "pitch_moment", "cyclic_sin": "roll_moment"}
 
     def hub_4p(amplitude, camber=True):
         problem = om.Problem(reports=False)
-        if camber:
-            problem.model.add_subsystem("actuation", CamberActuationComp(num_nodes=24, r_over_R=x,
-                                                                         segment_edges=[0.7, 0.9], harmonics=[3]),
-                                        promotes=["*"])
-        problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, trim=trim, num_modes=6, camber=camber),
-                                    promotes=["*"])
-        problem.model.set_input_defaults("rotor_speed", rotor.rotor_speed, units="rad/s")
+        actuation = CamberActuationComp(segment_edges=[0.7, 0.9], harmonics=[3]) if camber else None
+        problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, trim=trim, num_modes=6, camber=camber,
+                                                               camber_actuation=actuation), promotes=["*"])
         problem.setup()
         problem.set_val("flight_speed", 0.25 * rotor.tip_speed)
         problem.set_val("shaft_angle", np.radians(-5.0))

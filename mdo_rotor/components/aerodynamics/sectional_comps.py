@@ -1,4 +1,6 @@
-"""Sectional aerodynamics components on an (azimuth x radial) grid (see :mod:`sectional`)."""
+"""Sectional aerodynamics components on an (azimuth x radial) grid (see :mod:`sectional`): the
+unfused form of the airloads that ``BladeResponseComp`` and ``RotorLoadsComp`` evaluate in one
+kernel, kept as their tested reference and for analyses of prescribed sectional flow."""
 
 from __future__ import annotations
 

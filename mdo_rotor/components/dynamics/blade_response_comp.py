@@ -55,8 +55,15 @@ class BladeResponseComp(om.ImplicitComponent):
     docs/theory/response.md.
 
     Partials are analytic: the airloads are differentiated point-wise by complex step with
-    respect to the modal fields (deflections, slopes, rates, pitch) and the scalars, and chained
-    to the modal coordinates (through the spectral derivative) and to the sampled shapes.
+    respect to the modal fields (deflections, slopes, rates, pitch), the planform and the
+    scalars, and chained to the modal coordinates (through the spectral derivative) and to the
+    sampled shapes.
+
+    The aerodynamic path (kinematics, sectional flow, sectional loads and, with ``unsteady``,
+    the attached-flow lag states) is fused into this component: the unfused components
+    (``SectionFlowComp``, ``SectionLoadsComp``, ``AttachedFlowLagComp``) would carry a dozen
+    azimuth-by-span variables and their Jacobians between components at every Newton iteration.
+    They stay as the tested reference of the fused kernel (tests/components/aerodynamics).
     """
 
     def initialize(self):

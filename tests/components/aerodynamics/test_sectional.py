@@ -144,3 +144,46 @@ def test_attached_flow_partials_and_steady_limit():
     comp = steady.model.comp
     comp.solve_nonlinear(comp._inputs, comp._outputs)
     assert np.allclose(steady.get_val("lag_state_1"), 0.0, atol=1e-14)
+
+
+def test_unfused_components_reproduce_the_fused_airloads_of_the_response():
+    """The periodic response fuses kinematics, sectional flow and sectional loads into one kernel
+    (``periodic_response.aero_loads``, much faster: no grid-sized variables between components).
+    For a rigid, undeflected blade the unfused path, SectionFlowComp -> SectionLoadsComp with the
+    sectional velocities of the response's docstring (``U_T = Omega r + mu Omega R sin psi``,
+    ``U_P = lambda Omega R``), the pitch ``theta_0 + theta_tw + theta_1c cos psi + theta_1s sin
+    psi`` and its rate, gives the same normal force, in-plane force and moment at every point."""
+    import openmdao.api as om
+
+    from mdo_rotor.components.dynamics import periodic_response as pr
+
+    rotor = load("murugan2005_rotor")
+    n_az, x = 12, np.linspace(0.3, 0.95, 5)
+    psi = azimuths(n_az)
+    s = {"rotor_speed": rotor.rotor_speed, "advance_ratio": 0.3, "normal_flow_ratio": 0.02, "inflow_0": 0.03,
+         "inflow_sin": 0.004, "inflow_cos": -0.01, "density": 1.2, "speed_of_sound": 338.0,
+         "collective": 0.15, "cyclic_cos": 0.02, "cyclic_sin": -0.07}
+    grid = pr.grid_points(psi, x * rotor.radius, np.full(x.size, 0.1), rotor.radius, 0.0)
+    planform = {name: pr.over_azimuth(value, n_az) for name, value in pr.planform(rotor, x).items()}
+    fields = {name: np.zeros(grid.psi.size) for name, _, _ in pr.AERO_FIELDS}
+    fused = pr.aero_loads({**fields, **planform}, s, grid, pr.section_data(rotor, x, n_az), second_order=False)
+
+    P, R = np.meshgrid(psi, x * rotor.radius, indexing="ij")
+    omega, tip = s["rotor_speed"], s["rotor_speed"] * rotor.radius
+    inflow = s["normal_flow_ratio"] + s["inflow_0"] + P * 0 + (R / rotor.radius) * (
+        s["inflow_sin"] * np.sin(P) + s["inflow_cos"] * np.cos(P))
+    theta = s["collective"] + rotor.twist(R / rotor.radius) + s["cyclic_cos"] * np.cos(P) + s["cyclic_sin"] * np.sin(P)
+    theta_dot = omega * (-s["cyclic_cos"] * np.sin(P) + s["cyclic_sin"] * np.cos(P))
+    theta_ddot = omega**2 * (-s["cyclic_cos"] * np.cos(P) - s["cyclic_sin"] * np.sin(P))
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("flow", SectionFlowComp(num_nodes=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
+    problem.model.add_subsystem("loads", SectionLoadsComp(num_nodes=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
+    problem.setup()
+    for name, value in {"u_t": omega * R + 0.3 * tip * np.sin(P), "u_p": inflow * tip, "theta": theta,
+                        "theta_dot": theta_dot, "theta_ddot": theta_ddot, "plunge_acceleration": 0 * P,
+                        "speed_of_sound": s["speed_of_sound"], "density": s["density"]}.items():
+        problem.set_val(name, value)
+    problem.run_model()
+    assert problem.get_val("normal_force").ravel() == pytest.approx(fused["f_z"], rel=1e-12)
+    assert -problem.get_val("inplane_force").ravel() == pytest.approx(fused["f_y"], rel=1e-12)
+    assert problem.get_val("moment").ravel() == pytest.approx(fused["m_x"], rel=1e-12, abs=1e-12)
