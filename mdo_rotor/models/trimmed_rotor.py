@@ -25,6 +25,7 @@ from ..components.trim.wind_tunnel_trim_comp import CONTROLS, WindTunnelTrimComp
 from ..specs import RotorSpec
 from ..specs.rotor import airfoil_lift_slope
 from ..utils.stationwise import linear_interpolation_matrix
+from .recovery import add_recovery
 
 WIND_TUNNEL_TRIM = {"collective": "CT_sigma", "cyclic_cos": "flap_sin", "cyclic_sin": "flap_cos"}
 
@@ -74,10 +75,17 @@ class TrimmedRotorGroup(om.Group):
     ``lift``, ``flapping`` (beta_0, beta_1c, beta_1s), ``hub_loads_nrev``, ``hub_loads_cos``,
     ``hub_loads_sin``, ``root_loads_nrev`` (and ``_cos``, ``_sin``), ``hub_loads``,
     ``root_loads`` (time histories), ``frequencies_per_rev``, ``modal_coordinates``; with
-    ``beam_loads``, ``beam_loads`` (azimuths x nodes x 6, :class:`BeamLoadsComp`); with
+    ``beam_loads``, ``beam_loads`` (azimuths x nodes x 6, :class:`BeamLoadsComp`), and from them
+    with ``strain_recovery`` ``max_strain`` and with ``corner_stress`` ``corner_stress``
+    (``models.recovery``); with
     ``stability``, ``real_part_per_rev``, ``frequency_per_rev``, ``damping_ratio``,
     ``least_damping_ratio``, ``lag_damping_ratio`` (:class:`FloquetStabilityComp`) and their
-    K-S minima ``damping_ratio_ks`` and (mode types known at set-up) ``lag_damping_ratio_ks``.
+    K-S minima ``damping_ratio_ks`` and (mode types known at set-up) ``lag_damping_ratio_ks``;
+    always the mass properties ``blade_mass``, ``rotor_polar_inertia``,
+    ``centrifugal_force``, ``root_centrifugal_force`` and, with a section model that gives the
+    structural area, ``centrifugal_stress`` and ``root_centrifugal_stress``
+    (:class:`BladeMassComp`). The planform, the section models, the mass properties and mode
+    tracking are described in docs/theory/blade_design.md.
     """
 
     def initialize(self):
@@ -105,6 +113,11 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("vibratory", types=bool, default=True, desc="hub and root load harmonics")
         self.options.declare("beam_loads", types=bool, default=False,
                              desc="the six beam loads at every structural node (for strain recovery)")
+        self.options.declare("strain_recovery", types=dict, default=None, allow_none=True, recordable=False,
+                             desc="{'r_over_R': station, 'model': SectionStrainComp or StrainANNComp}: the "
+                                  "section strains from the beam loads at the node nearest the station")
+        self.options.declare("corner_stress", types=bool, default=False,
+                             desc="axial stress at the two-cell spar's corners of every element, every azimuth")
         self.options.declare("stability", types=bool, default=False,
                              desc="Floquet stability of the trimmed response (FloquetStabilityComp)")
         self.options.declare("stability_ks_rho", types=float, default=1.0e4, lower=1.0,
@@ -197,6 +210,7 @@ class TrimmedRotorGroup(om.Group):
             self.add_subsystem("vibratory", RotorLoadsComp(**loads, outputs="vibratory"), promotes=["*"])
         if self.options["beam_loads"]:
             self.add_subsystem("beam", BeamLoadsComp(**loads), promotes=["*"])
+        add_recovery(self, n_e)
         if self.options["stability"] and self.num_modes:
             self._add_stability(speed_trimmed)
         self._add_after_trim()

@@ -8,7 +8,7 @@ import openmdao.api as om
 from ...specs import IsotropicMaterial, TwoCellBoxSection
 from ...utils import stationwise
 from .blade_properties_comp import ChordScaledSection, segment_overlap
-from .two_cell_box_comp import TwoCellBoxComp
+from .two_cell_box_comp import CORNER_OUTPUTS, NUM_CORNERS, TwoCellBoxComp
 
 KERNEL_INPUTS = {"chord": 1, "member_thickness": 5}
 
@@ -24,9 +24,11 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
     Inputs: ``chord`` (m, at ``chord_stations``), ``chord_root`` (m, c_r), ``member_thickness_root``
     (m: front, middle, rear web, top, bottom at c_r) and ``nonstructural_mass`` (kg/m, segments x
     mass stations). Outputs per element: the seven element properties (offsets forward of the
-    shear centre, the elastic axis), ``structural_area`` (m^2), ``shear_center_x_over_c``,
-    ``cg_offset_over_c`` (seed 001's x_e) and ``aerodynamic_center_offset`` (the quarter chord
-    forward of the shear centre, m). Partials by element-wise complex step of the section
+    shear centre, the elastic axis), ``EA`` (N), ``structural_area`` (m^2),
+    ``shear_center_x_over_c``, ``cg_offset_over_c`` (seed 001's x_e), ``aerodynamic_center_offset``
+    (the quarter chord forward of the shear centre, m) and the six wall corners about the tension
+    centre, ``corner_y`` and ``corner_z`` (elements x 6, m; for ``CornerStressComp``). Partials by
+    element-wise complex step of the section
     kernel, chained to the chord stations, the root chord and the segments.
     """
 
@@ -34,6 +36,7 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
     ELEMENT_OUTPUTS = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
                        "tension_center_offset")
     OUTPUTS = {**{name: None for name in ELEMENT_OUTPUTS},
+               "EA": ("N", "axial stiffness"),
                "structural_area": ("m**2", "structural (wall) area"),
                "shear_center_x_over_c": (None, "shear centre aft of the leading edge over chord"),
                "cg_offset_over_c": (None, "centre of gravity forward of the shear centre over chord (x_e)"),
@@ -90,7 +93,9 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
         for name, meta in self.OUTPUTS.items():
             units, desc = meta or (self.UNITS[name], f"{name} of every element")
             self.add_output(name, val=np.zeros(n), units=units, desc=desc)
-        self.declare_partials(list(self.OUTPUTS), list(self._design_inputs()))
+        for name, (units, desc) in CORNER_OUTPUTS.items():
+            self.add_output(name, val=np.zeros((n, NUM_CORNERS)), units=units, desc=desc)
+        self.declare_partials([*self.OUTPUTS, *CORNER_OUTPUTS], list(self._design_inputs()))
 
     def _design_inputs(self):
         names = ["chord", "chord_root", "member_thickness_root"]
@@ -112,9 +117,10 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
         return {"EI_flap": props["EI_flap"], "EI_lag": props["EI_lag"], "GJ": props["GJ"],
                 "mass_per_length": props["mass_per_length"], "polar_inertia_per_length": props["polar_inertia_per_length"],
                 "cg_offset": props["cg_offset"], "tension_center_offset": (shear_center - tension) * chord,
-                "structural_area": props["area"], "shear_center_x_over_c": shear_center,
+                "EA": props["EA"], "structural_area": props["area"], "shear_center_x_over_c": shear_center,
                 "cg_offset_over_c": props["cg_offset_over_c"],
-                "aerodynamic_center_offset": (shear_center - 0.25) * chord}
+                "aerodynamic_center_offset": (shear_center - 0.25) * chord,
+                "corner_y": props["corner_y"], "corner_z": props["corner_z"]}
 
     def compute(self, inputs, outputs):
         for name, value in self._evaluate(self._kernel_values(inputs)).items():
@@ -123,16 +129,19 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         n = self.options["num_elements"]
         values = self._kernel_values(inputs)
-        blocks = stationwise.complex_step_blocks(self._evaluate, values, list(self.OUTPUTS), n)
+        names = [*self.OUTPUTS, *CORNER_OUTPUTS]
+        blocks = stationwise.complex_step_blocks(self._evaluate, values, names, n)
         chord, c_r, t_root = values["chord"], inputs["chord_root"][0], inputs["member_thickness_root"]
-        for name in self.OUTPUTS:
-            d_chord = blocks[name, "chord"]                                          # (elements,)
-            d_thickness = blocks[name, "member_thickness"].reshape(n, 5)             # (elements, members)
+        for name in names:
+            size = NUM_CORNERS if name in CORNER_OUTPUTS else 1               # values per element
+            d_chord = blocks[name, "chord"].reshape(n, size)
+            d_thickness = blocks[name, "member_thickness"].reshape(n, size, 5)
             # t_e = t_root c_e / c_r
-            via_thickness = d_thickness @ t_root / c_r
-            partials[name, "chord"] = (d_chord + via_thickness)[:, None] * self.map
-            partials[name, "chord_root"] = -via_thickness * chord / c_r
-            partials[name, "member_thickness_root"] = d_thickness * (chord / c_r)[:, None]
+            via_thickness = d_thickness @ t_root / c_r                             # (elements, size)
+            partials[name, "chord"] = ((d_chord + via_thickness)[:, :, None] * self.map[:, None, :]).reshape(n * size, -1)
+            partials[name, "chord_root"] = (-via_thickness * (chord / c_r)[:, None]).ravel()
+            partials[name, "member_thickness_root"] = (d_thickness * (chord / c_r)[:, None, None]).reshape(n * size, 5)
             if "nonstructural_mass" in self.kernel_inputs:
-                d_mass = blocks[name, "nonstructural_mass"].reshape(n, -1)           # (elements, masses)
-                partials[name, "nonstructural_mass"] = np.einsum("em,es->esm", d_mass, self.overlap).reshape(n, -1)
+                d_mass = blocks[name, "nonstructural_mass"].reshape(n, size, -1)          # (elements, size, masses)
+                partials[name, "nonstructural_mass"] = np.einsum("ekm,es->eksm", d_mass,
+                                                                 self.overlap).reshape(n * size, -1)

@@ -155,3 +155,104 @@ def test_trimmed_rotor_with_the_two_cell_spar_and_its_totals():
     assert results[1][2][0] * 2.20462 == pytest.approx(3.18, rel=0.01)
     data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
+
+
+def recovered(rotor, **options):
+    grid = dict(num_azimuth=20, num_radial=4, num_elements=4, mode_counts={"flap": 2, "lag": 1, "torsion": 1})
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, beam_loads=True, **grid, **options),
+                                promotes=["*"])
+    problem.setup()
+    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+    problem.set_val("shaft_angle", np.radians(-4.0))
+    problem.set_val("CT_sigma_target", 0.07)
+    problem.run_model()
+    return problem
+
+
+def test_strain_recovery_takes_the_beam_loads_of_its_node():
+    """Seed 002's initial box section at the blade root: the group's max_strain at every azimuth is
+    the section's strain recovery applied to that node's six beam loads."""
+    from mdo_rotor.components.structures.section_strain_comp import SectionStrainComp
+
+    rotor = load("murugan2005_rotor")
+    section = load("murugan2005_initial_box")
+    problem = recovered(rotor, strain_recovery={"r_over_R": 0.0, "model": SectionStrainComp(section=section)})
+    node = problem.model.rotor.strain_node
+    assert node == 0
+    loads = problem.get_val("beam_loads")[:, node, :]
+    names = ("axial_force", "chordwise_shear", "flapwise_shear", "torque", "flap_moment", "lag_moment")
+    alone = run_component(SectionStrainComp(section=section, num_cases=loads.shape[0]),
+                          {name: loads[:, k] for k, name in enumerate(names)})
+    assert problem.get_val("max_strain") == pytest.approx(alone.get_val("max_strain"), rel=1e-12)
+
+
+def test_corner_stress_of_the_spar_carries_the_centrifugal_force():
+    """Study B's spar along the blade: the corner stresses average (over the azimuth and the six
+    corners) to the centrifugal force over the wall area at each element's inboard node within
+    the effect of the bending moments' mean, and match E (N/EA + z M2/EI_flap - y M3/EI_lag)."""
+    rotor = load("chattopadhyay_gbh_study_b_rotor")
+    spar = TwoCellBladeComp.from_section(rotor.blade.sections[0].section, float(rotor.chord(0.0)), num_segments=2)
+    problem = recovered(rotor, structure=spar, corner_stress=True)
+    stress = problem.get_val("corner_stress").reshape(20, 4, 6)                     # (azimuth, element, corner)
+    loads = problem.get_val("beam_loads")
+    E = spar.options["material"].E
+    expected = E * (loads[:, :4, 0, None] / problem.get_val("EA")[None, :, None]
+                    + problem.get_val("corner_z")[None] * loads[:, :4, 4, None] / problem.get_val("EI_flap")[None, :, None]
+                    - problem.get_val("corner_y")[None] * loads[:, :4, 5, None] / problem.get_val("EI_lag")[None, :, None])
+    assert stress == pytest.approx(expected, rel=1e-12)
+    mean_axial = loads[:, :4, 0].mean(axis=0)
+    assert mean_axial == pytest.approx(problem.get_val("centrifugal_force"), rel=0.02)   # coning: cos(beta) ~ 1
+    assert problem.get_val("centrifugal_stress") == pytest.approx(
+        problem.get_val("centrifugal_force") / problem.get_val("structural_area"), rel=1e-12)
+
+
+def test_recovery_needs_beam_loads_and_the_spar():
+    rotor = load("murugan2005_rotor")
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_modes=3, corner_stress=True))
+    with pytest.raises(ValueError, match="set beam_loads=True"):
+        problem.setup()
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_modes=3, beam_loads=True, corner_stress=True))
+    with pytest.raises(ValueError, match="two-cell spar"):
+        problem.setup()
+
+
+def test_isotropic_box_beam_per_element_as_the_section_model():
+    """Seed 002's rotor with an isotropic (titanium) box beam at every element as its section
+    model: the trimmed rotor's vacuum frequencies are those of the beam modes fed the box's own
+    properties, and the totals of the frequencies and the 4/rev vertical hub load with respect to
+    the wall thicknesses and the box width match central differences."""
+    from mdo_rotor.components.dynamics.blade_modes_comp import BladeModesComp
+    from mdo_rotor.components.structures.box_beam_comp import BoxBeamComp
+
+    rotor = load("murugan2005_rotor")
+    titanium = load("titanium_6al4v")
+    n = 4
+    box = {"width": np.full(n, 0.107), "height": np.full(n, 0.056), "wall_thickness": np.full((n, 4), 1.2e-3),
+           "nonstructural_mass": np.full(n, 4.0)}
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(
+        rotor=rotor, structure=BoxBeamComp(num_stations=n, material=titanium), num_azimuth=20, num_radial=4,
+        num_elements=n, mode_counts={"flap": 2, "lag": 1, "torsion": 1}), promotes=["*"])
+    problem.model.add_design_var("wall_thickness", indices=[0, 5], flat_indices=True)
+    problem.model.add_design_var("width", indices=[1])
+    problem.model.add_objective("hub_loads_nrev", index=4 * 6 + 2, flat_indices=True)
+    problem.model.add_constraint("frequencies_per_rev", upper=1e3)
+    problem.setup()
+    for name, value in box.items():
+        problem.set_val(name, value)
+    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+    problem.set_val("shaft_angle", np.radians(-4.0))
+    problem.set_val("CT_sigma_target", 0.07)
+    problem.run_model()
+    names = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
+             "tension_center_offset")
+    alone = run_component(BladeModesComp(rotor=rotor, num_elements=n, mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
+                          {**{name: problem.get_val(name) for name in names}, "rotor_speed": rotor.rotor_speed})
+    assert problem.get_val("frequencies_per_rev") == pytest.approx(alone.get_val("frequencies_per_rev"), rel=1e-10)
+    # a millimetre wall moves the frequencies little: relative steps of 1e-4 keep the differences
+    # above the eigensolver's and the trim's noise
+    data = problem.check_totals(method="fd", form="central", step=1e-4, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=2e-4)
