@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 import openmdao.api as om
 
@@ -30,7 +32,7 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
     PROVIDES_AREA = True
     ELEMENT_OUTPUTS = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
                        "tension_center_offset")
-    ROOT_STIFFNESS = {"EI_flap": "EI_flap_root", "EI_lag": "EI_lag_root", "GJ": "GJ_root"}
+    ROOT_STIFFNESS: ClassVar[dict] = {"EI_flap": "EI_flap_root", "EI_lag": "EI_lag_root", "GJ": "GJ_root"}
 
     def initialize(self):
         self.declare_chord_options(self.options)
@@ -87,7 +89,7 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         material = self.options["material"]
-        chord, ratio, k_root, _, area, nonstructural, arm = self._evaluate(inputs)
+        _, ratio, k_root, _, area, nonstructural, arm = self._evaluate(inputs)
         for name, root in self.ROOT_STIFFNESS.items():
             outputs[name] = inputs[root][0] * ratio**4
         outputs["structural_area"] = area
@@ -97,7 +99,7 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
         outputs["tension_center_offset"] = 0.0
 
     def compute_partials(self, inputs, partials):
-        material, rho = self.options["material"], self.options["material"].density
+        rho = self.options["material"].density
         chord, ratio, k_root, bending, area, nonstructural, arm = self._evaluate(inputs)
         c_r = inputs["chord_root"][0]
         d_ratio_d_chord = self.map / c_r                            # (elements, stations)

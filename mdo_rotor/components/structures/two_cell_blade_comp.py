@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 import openmdao.api as om
 
@@ -35,13 +37,13 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
     PROVIDES_AREA = True
     ELEMENT_OUTPUTS = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
                        "tension_center_offset")
-    OUTPUTS = {**{name: None for name in ELEMENT_OUTPUTS},
+    OUTPUTS: ClassVar[dict] = {**{name: None for name in ELEMENT_OUTPUTS},
                "EA": ("N", "axial stiffness"),
                "structural_area": ("m**2", "structural (wall) area"),
                "shear_center_x_over_c": (None, "shear centre aft of the leading edge over chord"),
                "cg_offset_over_c": (None, "centre of gravity forward of the shear centre over chord (x_e)"),
                "aerodynamic_center_offset": ("m", "quarter chord forward of the shear centre")}
-    UNITS = {"EI_flap": "N*m**2", "EI_lag": "N*m**2", "GJ": "N*m**2", "mass_per_length": "kg/m",
+    UNITS: ClassVar[dict] = {"EI_flap": "N*m**2", "EI_lag": "N*m**2", "GJ": "N*m**2", "mass_per_length": "kg/m",
              "polar_inertia_per_length": "kg*m**2/m", "cg_offset": "m", "tension_center_offset": "m"}
 
     def initialize(self):

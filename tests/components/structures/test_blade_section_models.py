@@ -9,8 +9,11 @@ from openmdao.utils.assert_utils import assert_check_totals
 
 from mdo_rotor.components.structures.blade_mass_comp import BladeMassComp
 from mdo_rotor.components.structures.blade_properties import blade_properties
-from mdo_rotor.components.structures.blade_properties_comp import (BladePropertiesComp, element_midpoints,
-                                                                   segment_overlap)
+from mdo_rotor.components.structures.blade_properties_comp import (
+    BladePropertiesComp,
+    element_midpoints,
+    segment_overlap,
+)
 from mdo_rotor.components.structures.generic_stiffness_comp import GenericStiffnessBladeComp
 from mdo_rotor.components.structures.two_cell_blade_comp import TwoCellBladeComp
 from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
