@@ -24,21 +24,15 @@ import timeit  # noqa: E402
 import numpy as np  # noqa: E402
 import openmdao.api as om  # noqa: E402
 
-from mdo_rotor.api import HubLoadIndexComp, TrimmedRotorGroup, UniformBladeComp, load  # noqa: E402
+from seed002 import REFERENCE_MASS, TABLE_1, add_rotor, set_condition  # noqa: E402
 
-TABLE_1 = {"EI_flap_nd": 0.0108, "EI_lag_nd": 0.0268, "GJ_nd": 0.00615, "mass_nd": 1.0}
-REFERENCE_MASS = 6.46          # kg/m, m0 of Table 1
+from mdo_rotor.api import HubLoadIndexComp  # noqa: E402
 
 
 def build() -> om.Problem:
-    rotor = load("murugan2005_rotor")
-    blade = UniformBladeComp(num_elements=10, reference_mass=REFERENCE_MASS, radius=rotor.radius,
-                             rotor_speed=rotor.rotor_speed, gyration_radius=0.0283)
     problem = om.Problem(reports=False)
     model = problem.model
-    model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=24, num_elements=10, num_radial=10,
-                                                   mode_counts={"flap": 4, "lag": 4, "torsion": 2}, inflow="linear",
-                                                   structure=blade), promotes=["*"])
+    rotor = add_rotor(model)
     force = REFERENCE_MASS * rotor.rotor_speed**2 * rotor.radius**2
     model.add_subsystem("index", HubLoadIndexComp(max_harmonic=8, force_reference=force,
                                                   moment_reference=force * rotor.radius, vibration_harmonic=4),
@@ -49,11 +43,7 @@ def build() -> om.Problem:
         model.add_design_var(name, lower=0.5 * value, upper=2.0 * value)
     model.add_objective("J_v")
     problem.setup(mode="rev")
-    for name, value in TABLE_1.items():
-        problem.set_val(name, value)
-    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
-    problem.set_val("shaft_angle", np.radians(-4.0))
-    problem.set_val("CT_sigma_target", 0.07)
+    set_condition(problem, rotor)
     return problem
 
 

@@ -21,37 +21,22 @@ import timeit  # noqa: E402
 import numpy as np  # noqa: E402
 import openmdao.api as om  # noqa: E402
 
-from mdo_rotor.components.structures.uniform_blade_comp import UniformBladeComp  # noqa: E402
-from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup  # noqa: E402
-from mdo_rotor.specs import load  # noqa: E402
+from seed002 import DESIGN, TABLE_1, add_rotor, set_condition  # noqa: E402
 
-DESIGN = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")
-TABLE_1 = {"EI_flap_nd": 0.0108, "EI_lag_nd": 0.0268, "GJ_nd": 0.00615, "mass_nd": 1.0}
 FIRST_LAG = 4                       # the basis is 4 flap, 4 lag, 2 torsion modes
 
 
 def build(stability: bool, unsteady: bool) -> om.Problem:
-    rotor = load("murugan2005_rotor")
     problem = om.Problem(reports=False)
     model = problem.model
-    model.add_subsystem("blade", UniformBladeComp(num_elements=10, reference_mass=6.46, radius=rotor.radius,
-                                                  rotor_speed=rotor.rotor_speed, gyration_radius=0.0283),
-                        promotes=["*"])
-    model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=24, num_elements=10, num_radial=10,
-                                                   mode_counts={"flap": 4, "lag": 4, "torsion": 2}, inflow="linear",
-                                                   unsteady=unsteady, stability=stability, vibratory=False),
-                        promotes=["*"])
+    rotor = add_rotor(model, unsteady=unsteady, stability=stability, vibratory=False)
     if stability:
         for name in DESIGN:
             model.add_design_var(name, lower=0.5 * TABLE_1[name], upper=2.0 * TABLE_1[name])
         model.add_objective("damping_ratio", index=FIRST_LAG, scaler=-1.0)
         model.approx_totals(method="fd", step=1e-6, form="forward", step_calc="rel")
     problem.setup()
-    for name, value in TABLE_1.items():
-        problem.set_val(name, value)
-    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
-    problem.set_val("shaft_angle", np.radians(-4.0))
-    problem.set_val("CT_sigma_target", 0.07)
+    set_condition(problem, rotor)
     return problem
 
 

@@ -152,6 +152,7 @@ def test_seed002_helicopter_trims_propulsively():
     ("schank2008_vpm_m16", ("collective", "flight_speed"), {"flight_speed": 25.0, "collective": 0.044}),
     ("schank2008_compound_gyroplane_tilting", ("rotor_speed", "flight_speed"),
      {"flight_speed": 130.0, "rotor_speed": 16.0, "collective": 0.0175}),
+    ("murugan2005_helicopter", ("chord", "twist"), {"flight_speed": 59.0}),      # the planform at every station
 ])
 def test_vehicle_totals(name, design_vars, settings):
     """check_totals through each vehicle trim on a reduced rotor model (central differences)."""

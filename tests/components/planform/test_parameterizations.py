@@ -94,16 +94,22 @@ def test_wrong_field_and_parameter_are_named():
         problem.setup()
 
 
+def table6_planform(rotor) -> dict:
+    """Seed 001's proprotor reference design (Table 6) by Eqs. 27-31: cubic chord (c/R) and twist
+    about 0.75R, quadratic quarter-chord line."""
+    return {"chord": PolynomialDistributionComp(degree=3, about=0.75, scale=rotor.radius,
+                                                values={"coefficients": [0.121, -0.152, -0.487, -0.461]}),
+            "twist": PolynomialDistributionComp(degree=3, about=0.75,
+                                                values={"coefficients": np.radians([0.204, -36.82, 7.43, -17.79])}),
+            "sweep": LiftingLineSweepComp(values={"coefficients": [0.0349, 0.0707]})}
+
+
 def test_parameterized_proprotor_hover_matches_its_rotor_file_and_totals():
     """The proprotor in hover by BEMT with its chord, twist and sweep from Eqs. 27-31 at Table 6's
     reference coefficients: the same thrust and power as the rotor file's planform, and total
     derivatives of the figure of merit and thrust with respect to the 10 coefficients."""
     rotor = load("chattopadhyay_proprotor")
-    planform = {"chord": PolynomialDistributionComp(degree=3, about=0.75, scale=rotor.radius,
-                                                    values={"coefficients": [0.121, -0.152, -0.487, -0.461]}),
-                "twist": PolynomialDistributionComp(degree=3, about=0.75,
-                                                    values={"coefficients": np.radians([0.204, -36.82, 7.43, -17.79])}),
-                "sweep": LiftingLineSweepComp(values={"coefficients": [0.0349, 0.0707]})}
+    planform = table6_planform(rotor)
     results = []
     for options in ({}, {"planform": planform}):
         problem = om.Problem(reports=False)
@@ -155,3 +161,29 @@ def test_tapered_blade_trims_with_the_parameterized_chord():
     assert problem.get_val("CT_sigma")[0] == pytest.approx(0.07, rel=1e-8)
     data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
+
+
+def test_proprotor_cruise_efficiency_totals_with_respect_to_the_planform():
+    """Seed 001 Study C's cruise (axial flight, 375 rpm; at 100 m/s here, below the 400-kt case's
+    helical Mach number, with a collective that thrusts): the totals of the propulsive efficiency
+    and the power with respect to the cubic chord and twist coefficients and the lifting line
+    match central differences, and the efficiency T V / P lies between 0 and 1."""
+    rotor = load("chattopadhyay_proprotor")
+    planform = table6_planform(rotor)
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", RotorPerformanceGroup(rotor=rotor, num_radial=12, planform=planform),
+                                promotes=["*"])
+    for name in ("chord_coefficients", "twist_coefficients", "sweep_coefficients"):
+        problem.model.add_design_var(name)
+    problem.model.add_objective("propulsive_efficiency")
+    problem.model.add_constraint("power", lower=0.0)
+    problem.setup()
+    problem.set_val("collective", np.radians(45.0))          # thrusting (below about 42 deg it windmills)
+    problem.set_val("rotor_speed", 375.0 * np.pi / 30.0)
+    problem.set_val("axial_speed", 100.0)
+    problem.set_val("density", 1.225)
+    problem.set_val("speed_of_sound", 340.3)
+    problem.run_model()
+    assert 0.0 < problem.get_val("propulsive_efficiency")[0] < 1.0
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=1e-5)

@@ -132,25 +132,20 @@ def test_trimmed_rotor_with_the_two_cell_spar_and_its_totals():
     frequencies, blade mass, polar inertia and root stress with respect to root thicknesses,
     nonstructural masses and chord."""
     rotor = load("chattopadhyay_gbh_study_b_rotor")
-    grid = dict(num_azimuth=20, num_radial=4, num_elements=4, mode_counts={"flap": 2, "lag": 1, "torsion": 1})
     section = rotor.blade.sections[0].section
+
+    def design(model):
+        model.add_design_var("member_thickness_root", indices=[0, 3])
+        model.add_design_var("nonstructural_mass", indices=[0, 3], flat_indices=True)
+        model.add_design_var("chord", indices=[1])
+        model.add_objective("blade_mass")
+        for name in ("thrust", "frequencies_per_rev", "rotor_polar_inertia", "root_centrifugal_stress"):
+            model.add_constraint(name, upper=1e9)
+        model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2], flat_indices=True, upper=1e6)
+
     results = []
     for structure in (None, TwoCellBladeComp.from_section(section, float(rotor.chord(0.0)), num_segments=2)):
-        problem = om.Problem(reports=False)
-        problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, structure=structure, **grid), promotes=["*"])
-        if structure is not None:
-            problem.model.add_design_var("member_thickness_root", indices=[0, 3])
-            problem.model.add_design_var("nonstructural_mass", indices=[0, 3], flat_indices=True)
-            problem.model.add_design_var("chord", indices=[1])
-            problem.model.add_objective("blade_mass")
-            for name in ("thrust", "frequencies_per_rev", "rotor_polar_inertia", "root_centrifugal_stress"):
-                problem.model.add_constraint(name, upper=1e9)
-            problem.model.add_constraint("hub_loads_nrev", indices=[4 * 6 + 2], flat_indices=True, upper=1e6)
-        problem.setup()
-        problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
-        problem.set_val("shaft_angle", np.radians(-4.0))
-        problem.set_val("CT_sigma_target", 0.07)
-        problem.run_model()
+        problem = trimmed(rotor, design if structure is not None else None, structure=structure)
         results.append([problem.get_val(name).copy() for name in ("frequencies_per_rev", "collective", "blade_mass")])
     for file_value, spar_value in zip(*results):
         assert spar_value == pytest.approx(file_value, rel=1e-7)
@@ -160,17 +155,28 @@ def test_trimmed_rotor_with_the_two_cell_spar_and_its_totals():
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
 
 
-def recovered(rotor, **options):
-    grid = dict(num_azimuth=20, num_radial=4, num_elements=4, mode_counts={"flap": 2, "lag": 1, "torsion": 1})
+def trimmed(rotor, design=None, values=None, num_elements=4, **options):
+    """A reduced trimmed rotor at mu = 0.3, CT/sigma = 0.07, the shaft 4 deg forward, run once;
+    ``design(model)`` adds design variables and responses before set-up, ``values`` are set."""
     problem = om.Problem(reports=False)
-    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, beam_loads=True, **grid, **options),
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=4,
+                                                           num_elements=num_elements,
+                                                           mode_counts={"flap": 2, "lag": 1, "torsion": 1}, **options),
                                 promotes=["*"])
+    if design is not None:
+        design(problem.model)
     problem.setup()
+    for name, value in (values or {}).items():
+        problem.set_val(name, value)
     problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
     problem.set_val("shaft_angle", np.radians(-4.0))
     problem.set_val("CT_sigma_target", 0.07)
     problem.run_model()
     return problem
+
+
+def recovered(rotor, **options):
+    return trimmed(rotor, beam_loads=True, **options)
 
 
 def test_strain_recovery_takes_the_beam_loads_of_its_node():
@@ -235,21 +241,14 @@ def test_isotropic_box_beam_per_element_as_the_section_model():
     n = 4
     box = {"width": np.full(n, 0.107), "height": np.full(n, 0.056), "wall_thickness": np.full((n, 4), 1.2e-3),
            "nonstructural_mass": np.full(n, 4.0)}
-    problem = om.Problem(reports=False)
-    problem.model.add_subsystem("rotor", TrimmedRotorGroup(
-        rotor=rotor, structure=BoxBeamComp(num_stations=n, material=titanium), num_azimuth=20, num_radial=4,
-        num_elements=n, mode_counts={"flap": 2, "lag": 1, "torsion": 1}), promotes=["*"])
-    problem.model.add_design_var("wall_thickness", indices=[0, 5], flat_indices=True)
-    problem.model.add_design_var("width", indices=[1])
-    problem.model.add_objective("hub_loads_nrev", index=4 * 6 + 2, flat_indices=True)
-    problem.model.add_constraint("frequencies_per_rev", upper=1e3)
-    problem.setup()
-    for name, value in box.items():
-        problem.set_val(name, value)
-    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
-    problem.set_val("shaft_angle", np.radians(-4.0))
-    problem.set_val("CT_sigma_target", 0.07)
-    problem.run_model()
+
+    def design(model):
+        model.add_design_var("wall_thickness", indices=[0, 5], flat_indices=True)
+        model.add_design_var("width", indices=[1])
+        model.add_objective("hub_loads_nrev", index=4 * 6 + 2, flat_indices=True)
+        model.add_constraint("frequencies_per_rev", upper=1e3)
+
+    problem = trimmed(rotor, design, box, num_elements=n, structure=BoxBeamComp(num_stations=n, material=titanium))
     names = ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
              "tension_center_offset")
     alone = run_component(BladeModesComp(rotor=rotor, num_elements=n, mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
@@ -258,4 +257,37 @@ def test_isotropic_box_beam_per_element_as_the_section_model():
     # a millimetre wall moves the frequencies little: relative steps of 1e-4 keep the differences
     # above the eigensolver's and the trim's noise
     data = problem.check_totals(method="fd", form="central", step=1e-4, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=2e-4)
+
+
+def test_generic_stiffness_blade_in_the_trimmed_rotor_gives_study_a_reference_weight_and_stress():
+    """Seed 001 Study A's reference blade (Table 1, digest section 3.1) as the section model of the
+    trimmed rotor: titanium, EI_zz = 354 and EI_xx = 10277 lb ft^2, GJ = 261 lb ft^2, k_r = 0.27
+    ft, untapered, and nonstructural weights that make the 4.17-ft blade weigh 3.41 lb. The blade
+    weighs 3.41 lb, the root centrifugal force is Omega^2 int m r dr = 1236 lb and the root stress
+    2.0e7 lb/ft^2 (digest: 1236 lb over A = 6.14e-5 ft^2, below the 2.5e7 lb/ft^2 allowable), and
+    the totals of the stress, weight, polar inertia and frequencies with respect to the root
+    stiffness, the root radius of gyration and a segment's weight match central differences."""
+    rotor = load("chattopadhyay_gbh_study_a_rotor")
+    titanium = load("titanium_6al4v")
+    length_ft = (rotor.radius - rotor.structural_root) / 0.3048
+    walls = 0.0173                                                    # lb/ft, the previous test's wall weight
+    values = {"EI_flap_root": 354 * LB_FT2, "EI_lag_root": 10277 * LB_FT2, "GJ_root": 261 * LB_FT2,
+              "gyration_radius_root": 0.27 * 0.3048,
+              "nonstructural_mass": np.full(6, (3.41 / length_ft - walls) * 0.45359237 / 0.3048)}
+    model = GenericStiffnessBladeComp(material=titanium, num_segments=6, values=values)
+
+    def design(m):
+        m.add_design_var("EI_lag_root")
+        m.add_design_var("gyration_radius_root")
+        m.add_design_var("nonstructural_mass", indices=[5])
+        m.add_objective("root_centrifugal_stress", ref=1e9)
+        for name in ("blade_mass", "rotor_polar_inertia", "frequencies_per_rev"):
+            m.add_constraint(name, upper=1e9)
+
+    problem = trimmed(rotor, design, num_elements=6, structure=model)
+    assert problem.get_val("blade_mass", units="lbm")[0] == pytest.approx(3.41, rel=0.005)
+    assert problem.get_val("root_centrifugal_force", units="lbf")[0] == pytest.approx(1236.0, rel=0.005)
+    assert problem.get_val("root_centrifugal_stress", units="lbf/ft**2")[0] == pytest.approx(2.0e7, rel=0.02)
+    data = problem.check_totals(method="fd", form="central", step=1e-5, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
