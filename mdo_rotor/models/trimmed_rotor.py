@@ -63,11 +63,11 @@ class TrimmedRotorGroup(om.Group):
     the airloads, the inertial loads and the beam's pretwist alike; with ``planform`` (field ->
     component of ``components.planform.parameterization_comps``) a field is the output of its
     parameterization instead, whose parameters are promoted as ``<field>_<parameter>``), the
-    element properties of
-    the blade (``EI_flap``, ``EI_lag``, ``GJ``,
-    ``mass_per_length``, ``polar_inertia_per_length``, ``cg_offset``,
-    ``tension_center_offset``, one value per structural element, defaulting to the rotor's own),
-    ``flight_speed``, ``density``, ``speed_of_sound``, the untrimmed controls, the targets, and
+    inputs of the section models (``structure``: a component whose outputs are element
+    properties, e.g. a ``TwoCellBladeComp``; the properties it leaves out, or all of them, come
+    from a ``BladePropertiesComp`` with the rotor file's values at the elements as the inputs
+    ``EI_flap_values``, ..., ``tension_center_offset_values``; give each group fresh component
+    instances, which it configures and owns), ``flight_speed``, ``density``, ``speed_of_sound``, the untrimmed controls, the targets, and
     with ``camber`` the fields ``camber``, ``camber_rate`` (or, with ``camber_actuation``, a
     :class:`CamberActuationComp` on the analysis grid, its ``amplitude`` and ``phase``). Promoted outputs: the trimmed
     controls, ``thrust``, ``H_force``, ``Y_force``, ``roll_moment``, ``pitch_moment``, ``torque``,
