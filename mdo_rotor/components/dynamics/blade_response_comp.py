@@ -25,7 +25,7 @@ SCALAR_DESC = {"rotor_speed": "rotor speed", "advance_ratio": "advance ratio in 
                "cyclic_cos": "cyclic pitch theta_1c (cos psi)", "cyclic_sin": "cyclic pitch theta_1s (sin psi)"}
 
 
-PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the elastic axis, aft positive"),
+PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the quarter-chord line, aft positive"),
                   "twist": ("rad", "built-in twist (the collective is measured from it)")}
 
 
