@@ -53,9 +53,9 @@ class RotorPerformanceGroup(om.Group):
     def setup(self):
         shared = {key: self.options[key] for key in ("rotor", "num_radial", *KERNEL_OPTIONS)}
         if self.options["planform"]:
-            rotor, n = self.options["rotor"], self.options["num_radial"]
-            edges = np.linspace(rotor.root_cutout, rotor.radius, n + 1)
-            add_parameterizations(self, self.options["planform"], 0.5 * (edges[:-1] + edges[1:]) / rotor.radius)
+            geometry = bemt.geometry_of(self.options["rotor"], self.options["num_radial"])
+            add_parameterizations(self, self.options["planform"], geometry.r / geometry.radius,
+                                  {name: getattr(geometry, name) for name in PLANFORM})
         self.add_subsystem("inflow", BEMTInflowComp(**shared), promotes_inputs=["*"], promotes_outputs=["phi"])
         self.add_subsystem("performance", BEMTPerformanceComp(**shared, solidity=self.options["solidity"]),
                            promotes=["*"])
@@ -94,7 +94,13 @@ class RotorPerformanceGroup(om.Group):
             return
         self._solved_before = True
         comp = self.inflow
-        geometry = geometry_with(comp.geometry, {name: inputs[f"performance.{name}"] for name in PLANFORM})
+        # The parameterizations sit inside this Newton group and have not run before its first
+        # guess: the planform from their kernels at the current parameters.
+        planform = {name: inputs[f"performance.{name}"] for name in PLANFORM}
+        for field, parameterization in self.options["planform"].items():
+            planform[field] = parameterization.values_at(
+                {name: inputs[f"{field}_parameterization.{name}"] for name in parameterization.PARAMETERS})
+        geometry = geometry_with(comp.geometry, planform)
         scalars = {name: inputs[f"performance.{name}"][0]
                    for name in ("rotor_speed", "axial_speed", "density", "speed_of_sound")}
         wanted = inputs[f"trim.{target}_target"][0]

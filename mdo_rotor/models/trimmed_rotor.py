@@ -16,7 +16,7 @@ from ..components.dynamics.periodic_response import aero_stations, planform
 from ..components.dynamics.rigid_blade_modes_comp import RigidBladeModesComp, rigid_mode_types
 from ..components.planform.parameterization_comps import add_parameterizations
 from ..components.structures.blade_mass_comp import BladeMassComp
-from ..components.structures.blade_properties_comp import add_sections
+from ..components.structures.blade_properties_comp import add_sections, element_midpoints
 from ..components.trim import classical
 from ..components.trim.beam_loads_comp import BeamLoadsComp
 from ..components.trim.envelope import EnvelopeMarginsComp
@@ -154,11 +154,13 @@ class TrimmedRotorGroup(om.Group):
         shared = dict(rotor=rotor, num_azimuth=self.num_azimuth, num_radial=self.options["num_radial"])
         x, _ = aero_stations(rotor, self.options["num_radial"])
         self.parameterized = set()
+        elements = element_midpoints(rotor, n_e) / rotor.radius
         if self.options["planform"]:
             self.parameterized = add_parameterizations(self.add_subsystem("planform", om.Group(), promotes=["*"]),
-                                                       self.options["planform"], x)
+                                                       self.options["planform"], x, planform(rotor, x), elements)
         self.structure_outputs = add_sections(self.add_subsystem("sections", om.Group(), promotes=["*"]), rotor,
-                                              self.options["structure"], n_e, x)
+                                              self.options["structure"], n_e, x,
+                                              element_chord_given="chord" in self.parameterized)
         structure = None
         speed_trimmed = "rotor_speed" in trim
         if self.num_modes:

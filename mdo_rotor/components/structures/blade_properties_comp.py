@@ -8,6 +8,7 @@ import openmdao.api as om
 
 from ...specs import RotorSpec
 from ...utils.stationwise import linear_interpolation_matrix
+from ..planform.parameterization_comps import claim
 from ..dynamics import beam_fe
 from ..dynamics.blade_modes_comp import PROPERTY_UNITS
 from .blade_properties import blade_properties
@@ -62,25 +63,53 @@ class BladePropertiesComp(om.ExplicitComponent):
 
 
 class ChordScaledSection:
-    """Options and the chord map of section models that follow the planform's chord: ``rotor``,
-    ``num_elements`` and ``chord_stations`` (r/R of the ``chord`` input, the aerodynamic stations)
-    are set by the trimmed rotor group when left None."""
+    """Section models that follow the planform's chord: options ``rotor`` and ``num_elements``
+    (set by the trimmed rotor group when left None) and the input ``element_chord`` (m, at the
+    element midpoints; the rotor file's chord there by default), which the group connects to the
+    chord parameterization (evaluated at the elements) or to :class:`ElementChordComp` (the
+    chord at the aerodynamic stations, interpolated)."""
 
     @staticmethod
     def declare_chord_options(options):
         options.declare("rotor", types=RotorSpec, default=None, allow_none=True, recordable=False,
                         desc="rotor (set by the analysis group)")
         options.declare("num_elements", types=int, default=None, allow_none=True, desc="structural elements")
-        options.declare("chord_stations", types=np.ndarray, default=None, allow_none=True,
-                        desc="r/R of the chord input (set by the analysis group)")
 
-    def chord_map(self):
-        """Matrix from the chord at ``chord_stations`` to the chord at the element midpoints."""
-        rotor, n, stations = (self.options[k] for k in ("rotor", "num_elements", "chord_stations"))
-        if rotor is None or n is None or stations is None:
-            raise ValueError(f"{self.msginfo}: rotor, num_elements and chord_stations are needed; add it to a "
-                             "trimmed rotor group (structure=...) or set them")
-        return linear_interpolation_matrix(stations, element_midpoints(rotor, n) / rotor.radius)
+    def add_element_chord(self):
+        """Declare ``element_chord``; returns the element midpoints' r/R."""
+        rotor, n = self.options["rotor"], self.options["num_elements"]
+        if rotor is None or n is None:
+            raise ValueError(f"{self.msginfo}: rotor and num_elements are needed; add it to a trimmed rotor "
+                             "group (structure=...) or set them")
+        x = element_midpoints(rotor, n) / rotor.radius
+        self.add_input("element_chord", val=np.asarray(rotor.chord(x), dtype=float) * np.ones(n), units="m",
+                       desc="chord at the element midpoints")
+        return x
+
+
+class ElementChordComp(om.ExplicitComponent):
+    """The chord at the beam elements' midpoints (``element_chord``) from the chord at the
+    aerodynamic stations, piecewise linear between them and extrapolated linearly (exact for a
+    linear taper): what a section model sees when the chord is given station by station."""
+
+    def initialize(self):
+        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor")
+        self.options.declare("num_elements", types=int, lower=1, desc="structural elements")
+        self.options.declare("chord_stations", types=np.ndarray, desc="r/R of the chord input")
+
+    def setup(self):
+        rotor, stations = self.options["rotor"], self.options["chord_stations"]
+        self.map = linear_interpolation_matrix(stations, element_midpoints(rotor, self.options["num_elements"])
+                                               / rotor.radius)
+        self.add_input("chord", val=np.asarray(rotor.chord(stations), dtype=float) * np.ones(len(stations)),
+                       units="m", desc="chord at the aerodynamic stations")
+        self.add_output("element_chord", val=np.ones(self.map.shape[0]), units="m",
+                        desc="chord at the element midpoints")
+        rows, cols = np.nonzero(self.map)
+        self.declare_partials("element_chord", "chord", rows=rows, cols=cols, val=self.map[rows, cols])
+
+    def compute(self, inputs, outputs):
+        outputs["element_chord"] = self.map @ inputs["chord"]
 
 
 def segment_overlap(rotor, num_elements: int, num_segments: int) -> np.ndarray:
@@ -94,13 +123,15 @@ def segment_overlap(rotor, num_elements: int, num_segments: int) -> np.ndarray:
     return np.clip(high - low, 0.0, None) / np.diff(edges_e)[:, None]
 
 
-def add_sections(group, rotor, model, num_elements: int, chord_stations) -> tuple:
+def add_sections(group, rotor, model, num_elements: int, chord_stations, element_chord_given: bool = False) -> tuple:
     """The section models of a trimmed rotor in ``group``: ``model`` (a component with the class
     attribute ``ELEMENT_OUTPUTS``, the element properties it outputs; None for none) and a
     :class:`BladePropertiesComp` for the element properties the modes and the loads need that it
-    leaves out (all of them without a model). A model with the options ``rotor``,
-    ``num_elements`` and ``chord_stations`` left None gets the rotor's. Returns the names the
-    model outputs (with ``structural_area`` when it gives one)."""
+    leaves out (all of them without a model). A model with the options ``rotor`` and
+    ``num_elements`` left None gets the rotor's; a chord-scaled model gets ``element_chord`` from
+    an :class:`ElementChordComp` on the chord at ``chord_stations`` unless
+    ``element_chord_given`` (a chord parameterization gives it). Returns the names the model
+    outputs (with ``structural_area`` when it gives one)."""
     rigid = rotor.blade.rigid
     needed = RIGID_PROPERTIES if rigid else ELEMENT_PROPERTIES
     provided = ()
@@ -109,9 +140,14 @@ def add_sections(group, rotor, model, num_elements: int, chord_stations) -> tupl
         if provided is None:
             raise ValueError(f"structure model {type(model).__name__} does not declare ELEMENT_OUTPUTS, the "
                              "element properties it gives")
-        for name, value in (("rotor", rotor), ("num_elements", num_elements), ("chord_stations", chord_stations)):
+        claim(model, group, "structure")
+        for name, value in (("rotor", rotor), ("num_elements", num_elements)):
             if name in model.options and model.options[name] is None:
-                model.options[name] = np.asarray(value, dtype=float) if name == "chord_stations" else value
+                model.options[name] = value
+        if isinstance(model, ChordScaledSection) and not element_chord_given:
+            group.add_subsystem("element_chord", ElementChordComp(rotor=rotor, num_elements=num_elements,
+                                                                  chord_stations=np.asarray(chord_stations, dtype=float)),
+                                promotes=["*"])
         group.add_subsystem("model", model, promotes=["*"])
         if getattr(model, "PROVIDES_AREA", False):
             provided = (*provided, "structural_area")

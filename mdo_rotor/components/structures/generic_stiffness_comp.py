@@ -20,7 +20,7 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
     segment (``num_segments`` equal segments from the structural root to the tip; the report's
     nodal values of Eq. 14 taken as segment values) at the elastic axis.
 
-    Inputs: ``chord`` (m, at ``chord_stations``), ``chord_root`` (m, c_r, the name the tapered
+    Inputs: ``element_chord`` (m, at the element midpoints), ``chord_root`` (m, c_r, the name the tapered
     chord promotes its root chord under), ``EI_flap_root``, ``EI_lag_root``, ``GJ_root``
     (N m^2), ``gyration_radius_root`` (m, k_r) and ``nonstructural_mass`` (kg/m per segment).
     Outputs per element: the seven element properties (offsets zero), ``structural_area`` (m^2).
@@ -43,13 +43,11 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
         self.options.declare("values", types=dict, default={}, desc="input defaults (SI)")
 
     def setup(self):
-        self.map = self.chord_map()
+        self.add_element_chord()
         n, segments = self.options["num_elements"], self.options["num_segments"]
         self.overlap = segment_overlap(self.options["rotor"], n, segments)
         values = self.options["values"]
         rotor = self.options["rotor"]
-        self.add_input("chord", val=np.asarray(rotor.chord(self.options["chord_stations"]), dtype=float)
-                       * np.ones(len(self.options["chord_stations"])), units="m", desc="chord at the chord stations")
         self.add_input("chord_root", val=values.get("chord_root", float(rotor.chord(0.0))), units="m",
                        desc="root chord c_r")
         for name, root in self.ROOT_STIFFNESS.items():
@@ -64,13 +62,13 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
             self.add_output(name, val=np.zeros(n), units=units.get(name, "N*m**2"), desc=f"{name} of every element")
         self.add_output("structural_area", val=np.zeros(n), units="m**2", desc="structural area of every element")
         rows = np.arange(n)
-        dense = dict(rows=np.repeat(rows, self.map.shape[1]), cols=np.tile(np.arange(self.map.shape[1]), n))
-        column = dict(rows=rows, cols=np.zeros(n, dtype=int))
+        diagonal = {"rows": rows, "cols": rows}
+        column = {"rows": rows, "cols": np.zeros(n, dtype=int)}
         for name, root in self.ROOT_STIFFNESS.items():
-            self.declare_partials(name, "chord", **dense)
+            self.declare_partials(name, "element_chord", **diagonal)
             self.declare_partials(name, ["chord_root", root], **column)
         for name in ("structural_area", "mass_per_length", "polar_inertia_per_length"):
-            self.declare_partials(name, "chord", **dense)
+            self.declare_partials(name, "element_chord", **diagonal)
             self.declare_partials(name, ["chord_root", "EI_flap_root", "EI_lag_root", "gyration_radius_root"], **column)
         seg = np.nonzero(self.overlap)
         for name in ("mass_per_length", "polar_inertia_per_length"):
@@ -78,7 +76,7 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
 
     def _evaluate(self, inputs):
         material = self.options["material"]
-        chord = self.map @ inputs["chord"]
+        chord = inputs["element_chord"]
         ratio = chord / inputs["chord_root"][0]
         k_root = inputs["gyration_radius_root"][0]
         bending = inputs["EI_flap_root"][0] + inputs["EI_lag_root"][0]
@@ -102,11 +100,11 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
         rho = self.options["material"].density
         chord, ratio, k_root, bending, area, nonstructural, arm = self._evaluate(inputs)
         c_r = inputs["chord_root"][0]
-        d_ratio_d_chord = self.map / c_r                            # (elements, stations)
+        d_ratio_d_chord = 1.0 / c_r                                 # element by element
         d_ratio_d_root = -ratio / c_r
         for name, root in self.ROOT_STIFFNESS.items():
             value = inputs[root][0]
-            partials[name, "chord"] = ((4.0 * value * ratio**3)[:, None] * d_ratio_d_chord).ravel()
+            partials[name, "element_chord"] = 4.0 * value * ratio**3 * d_ratio_d_chord
             partials[name, "chord_root"] = 4.0 * value * ratio**3 * d_ratio_d_root
             partials[name, root] = ratio**4
         # A = B cbar^2 / (E k_r^2); m = rho A + w; I = rho A k_r^2 cbar^2 + w (g c)^2
@@ -116,14 +114,14 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
         g = self.options["nonstructural_gyration"]
         for name, d, scale in (("structural_area", d_area, 1.0), ("mass_per_length", d_area, rho),
                                ("polar_inertia_per_length", d_inertia, 1.0)):
-            partials[name, "chord"] = ((scale * d["ratio"])[:, None] * d_ratio_d_chord).ravel()
+            partials[name, "element_chord"] = scale * d["ratio"] * d_ratio_d_chord
             partials[name, "chord_root"] = scale * d["ratio"] * d_ratio_d_root
             partials[name, "EI_flap_root"] = scale * d["bending"]
             partials[name, "EI_lag_root"] = scale * d["bending"]
             partials[name, "gyration_radius_root"] = scale * d["k"]
         # the nonstructural mass's polar inertia follows the chord too
-        partials["polar_inertia_per_length", "chord"] = partials["polar_inertia_per_length", "chord"] \
-            + ((2.0 * nonstructural * g**2 * chord)[:, None] * self.map).ravel()
+        partials["polar_inertia_per_length", "element_chord"] = partials["polar_inertia_per_length", "element_chord"] \
+            + 2.0 * nonstructural * g**2 * chord
         seg = np.nonzero(self.overlap)
         partials["mass_per_length", "nonstructural_mass"] = self.overlap[seg]
         partials["polar_inertia_per_length", "nonstructural_mass"] = (self.overlap * (arm**2)[:, None])[seg]

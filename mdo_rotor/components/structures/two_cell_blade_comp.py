@@ -23,7 +23,7 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
     segment (``num_segments`` equal segments from the structural root to the tip; Eq. 22's
     w_c and w_t).
 
-    Inputs: ``chord`` (m, at ``chord_stations``), ``chord_root`` (m, c_r), ``member_thickness_root``
+    Inputs: ``element_chord`` (m, at the element midpoints), ``chord_root`` (m, c_r), ``member_thickness_root``
     (m: front, middle, rear web, top, bottom at c_r) and ``nonstructural_mass`` (kg/m, segments x
     mass stations). Outputs per element: the seven element properties (offsets forward of the
     shear centre, the elastic axis), ``EA`` (N), ``structural_area`` (m^2),
@@ -71,7 +71,7 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
                    num_segments=num_segments, values=values, **options)
 
     def setup(self):
-        self.map = self.chord_map()
+        self.add_element_chord()
         rotor, n = self.options["rotor"], self.options["num_elements"]
         segments, masses = self.options["num_segments"], len(self.options["mass_x_over_c"])
         self.overlap = segment_overlap(rotor, n, segments)
@@ -80,9 +80,6 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
                                       web_height_over_c=self.options["web_height_over_c"],
                                       mass_x_over_c=self.options["mass_x_over_c"])
         values = self.options["values"]
-        stations = self.options["chord_stations"]
-        self.add_input("chord", val=np.asarray(rotor.chord(stations), dtype=float) * np.ones(len(stations)),
-                       units="m", desc="chord at the chord stations")
         self.add_input("chord_root", val=values.get("chord_root", float(rotor.chord(0.0))), units="m",
                        desc="root chord c_r of the root thicknesses")
         self.add_input("member_thickness_root", val=values.get("member_thickness_root", np.full(5, 1e-3)), units="m",
@@ -100,11 +97,11 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
         self.declare_partials([*self.OUTPUTS, *CORNER_OUTPUTS], list(self._design_inputs()))
 
     def _design_inputs(self):
-        names = ["chord", "chord_root", "member_thickness_root"]
+        names = ["element_chord", "chord_root", "member_thickness_root"]
         return names + (["nonstructural_mass"] if "nonstructural_mass" in self.kernel_inputs else [])
 
     def _kernel_values(self, inputs):
-        chord = self.map @ inputs["chord"]
+        chord = inputs["element_chord"]
         values = {"chord": chord, "member_thickness": np.outer(chord / inputs["chord_root"][0],
                                                               inputs["member_thickness_root"])}
         if "nonstructural_mass" in self.kernel_inputs:
@@ -140,7 +137,8 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
             d_thickness = blocks[name, "member_thickness"].reshape(n, size, 5)
             # t_e = t_root c_e / c_r
             via_thickness = d_thickness @ t_root / c_r                             # (elements, size)
-            partials[name, "chord"] = ((d_chord + via_thickness)[:, :, None] * self.map[:, None, :]).reshape(n * size, -1)
+            partials[name, "element_chord"] = ((d_chord + via_thickness)[:, :, None]
+                                               * np.eye(n)[:, None, :]).reshape(n * size, -1)
             partials[name, "chord_root"] = (-via_thickness * (chord / c_r)[:, None]).ravel()
             partials[name, "member_thickness_root"] = (d_thickness * (chord / c_r)[:, None, None]).reshape(n * size, 5)
             if "nonstructural_mass" in self.kernel_inputs:

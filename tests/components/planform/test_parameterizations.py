@@ -78,15 +78,19 @@ def test_piecewise_linear_reproduces_a_line_and_interpolates():
 ])
 def test_partials(comp, values):
     comp.options["r_over_R"] = X
-    check_partials(comp, values, atol=1e-10, rtol=1e-10)
+    comp.options["values"] = values
+    comp.options["element_r_over_R"] = np.array([0.05, 0.5, 0.97])      # element_chord for a chord
+    check_partials(comp, {}, atol=1e-10, rtol=1e-10)
 
 
 def test_wrong_field_and_parameter_are_named():
     comp = TaperedChordComp(field="twist", r_over_R=X)
-    with pytest.raises(ValueError, match="taper parameterizes the chord"):
+    with pytest.raises(ValueError, match="describes the chord, not the twist"):
         check_partials(comp, {})
     with pytest.raises(ValueError, match="unknown parameters"):
         check_partials(PowerTwistComp(field="twist", r_over_R=X, values={"slope": 1.0}), {})
+    with pytest.raises(ValueError, match="no reference field to fit"):
+        check_partials(PowerTwistComp(field="twist", r_over_R=X), {})
     with pytest.raises(ValueError, match="not one of"):
         problem = om.Problem(reports=False)
         problem.model.add_subsystem("rotor", RotorPerformanceGroup(rotor=load("chattopadhyay_proprotor"),
@@ -131,6 +135,31 @@ def test_parameterized_proprotor_hover_matches_its_rotor_file_and_totals():
     assert results[1] == pytest.approx(results[0], rel=1e-9)      # the inflow solve's tolerance
     data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=1e-5)
+
+
+def test_unset_parameters_start_from_the_rotor_file():
+    """Parameterizations given no values start from the rotor file's planform by least squares:
+    seed 002's constant chord and linear twist are reproduced exactly by a taper and by Eq. 21 and
+    by a polynomial, so the analysis starts from the file's blade; the group's components are its
+    own (a second group refuses them)."""
+    rotor = load("murugan2005_rotor")
+    planform = {"chord": TaperedChordComp(), "twist": PowerTwistComp()}
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_modes=2, num_radial=5, planform=planform),
+                                promotes=["*"])
+    problem.setup()
+    problem.final_setup()
+    x = planform["chord"].options["r_over_R"]
+    assert problem.get_val("chord_root")[0] == pytest.approx(float(rotor.chord(0.0)), rel=1e-12)
+    assert problem.get_val("chord_taper_ratio")[0] == pytest.approx(1.0, abs=1e-12)
+    problem.run_model()
+    assert problem.get_val("chord") == pytest.approx(rotor.chord(x), rel=1e-12)
+    assert problem.get_val("twist") == pytest.approx(rotor.twist(x), rel=1e-12)
+    assert problem.get_val("element_chord") == pytest.approx(np.full(10, float(rotor.chord(0.5))), rel=1e-12)
+    other = om.Problem(reports=False)
+    other.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_modes=2, num_radial=5, planform=planform))
+    with pytest.raises(ValueError, match="already belongs to another analysis group"):
+        other.setup()
 
 
 def test_tapered_blade_trims_with_the_parameterized_chord():
@@ -187,3 +216,28 @@ def test_proprotor_cruise_efficiency_totals_with_respect_to_the_planform():
     assert 0.0 < problem.get_val("propulsive_efficiency")[0] < 1.0
     data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=1e-5)
+
+
+def test_trimmed_bemt_with_a_parameterized_planform_starts_from_its_planform():
+    """Hover trimmed to Study C's C_P/sigma = 0.0131 with the Table 6 planform from Eqs. 27-31:
+    the bracketing guess evaluates the parameterizations (which have not run before the first
+    guess) and the trim meets the same collective as the rotor file's planform, without warnings."""
+    import warnings
+
+    rotor = load("chattopadhyay_proprotor")
+    collectives = []
+    for options in ({}, {"planform": table6_planform(rotor)}):
+        problem = om.Problem(reports=False)
+        problem.model.add_subsystem("rotor", RotorPerformanceGroup(rotor=rotor, num_radial=12, trim_to="CP_sigma",
+                                                                   **options), promotes=["*"])
+        problem.setup()
+        for name, value in (("rotor_speed", rotor.rotor_speed), ("axial_speed", 0.0), ("density", 1.225),
+                            ("speed_of_sound", 340.3), ("CP_sigma_target", 0.0131)):
+            problem.set_val(name, value)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            problem.run_model()
+        collectives.append(problem.get_val("collective")[0])
+        iterations = problem.model.rotor.nonlinear_solver._iter_count
+    assert collectives[1] == pytest.approx(collectives[0], rel=1e-8)
+    assert iterations <= 3

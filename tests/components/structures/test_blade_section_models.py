@@ -42,11 +42,9 @@ def test_segment_overlap_keeps_segment_totals():
 
 
 def generic(rotor, **options):
-    from mdo_rotor.specs import load as load_spec
-    titanium = load_spec("titanium_6al4v")
-    stations = np.linspace(0.15, 0.95, 5)
-    return GenericStiffnessBladeComp(rotor=rotor, num_elements=6, chord_stations=stations, material=titanium,
-                                     **options), stations
+    """Study A's generic blade on 6 elements, and the elements' r/R."""
+    comp = GenericStiffnessBladeComp(rotor=rotor, num_elements=6, material=load("titanium_6al4v"), **options)
+    return comp, element_midpoints(rotor, 6) / rotor.radius
 
 
 def test_generic_stiffness_blade_reproduces_the_reference_area_and_weight():
@@ -54,9 +52,9 @@ def test_generic_stiffness_blade_reproduces_the_reference_area_and_weight():
     lb ft^2 and k_r = 0.27 ft give A = 6.14e-5 ft^2 at the root of an untapered blade, whose walls
     weigh 0.017 lb/ft; with taper 0.5 the tip stiffness falls with cbar^4 and the area with cbar^2."""
     rotor = load("chattopadhyay_gbh_study_a_rotor")
-    comp, stations = generic(rotor)
+    comp, x = generic(rotor)
     c_r = float(rotor.chord(0.0))
-    inputs = {"chord": np.full(5, c_r), "chord_root": c_r, "EI_flap_root": 354 * LB_FT2, "EI_lag_root": 10277 * LB_FT2,
+    inputs = {"element_chord": np.full(6, c_r), "chord_root": c_r, "EI_flap_root": 354 * LB_FT2, "EI_lag_root": 10277 * LB_FT2,
               "GJ_root": 261 * LB_FT2, "gyration_radius_root": 0.27 * 0.3048, "nonstructural_mass": np.zeros(6)}
     problem = run_component(comp, inputs)
     area_ft2 = problem.get_val("structural_area") / 0.3048**2
@@ -64,8 +62,7 @@ def test_generic_stiffness_blade_reproduces_the_reference_area_and_weight():
     weight_lb_ft = problem.get_val("mass_per_length", units="lbm/ft")
     assert weight_lb_ft == pytest.approx(np.full(6, 0.0173), rel=0.02)
     tapered, _ = generic(rotor)
-    x = element_midpoints(rotor, 6) / rotor.radius
-    taper = run_component(tapered, {**inputs, "chord": c_r * (1 - 0.5 * stations)})
+    taper = run_component(tapered, {**inputs, "element_chord": c_r * (1 - 0.5 * x)})
     ratio = 1 - 0.5 * x
     assert taper.get_val("EI_flap") / (354 * LB_FT2) == pytest.approx(ratio**4, rel=1e-12)
     assert taper.get_val("structural_area") / problem.get_val("structural_area") == pytest.approx(ratio**2, rel=1e-12)
@@ -73,28 +70,27 @@ def test_generic_stiffness_blade_reproduces_the_reference_area_and_weight():
 
 def test_generic_stiffness_partials():
     rotor = load("chattopadhyay_gbh_study_a_rotor")
-    comp, stations = generic(rotor)
+    comp, x = generic(rotor)
     rng = np.random.default_rng(7)
-    check_partials(comp, {"chord": 0.14 * (1 - 0.3 * stations), "chord_root": 0.15, "EI_flap_root": 480.0,
+    check_partials(comp, {"element_chord": 0.14 * (1 - 0.3 * x), "chord_root": 0.15, "EI_flap_root": 480.0,
                           "EI_lag_root": 1.4e4, "GJ_root": 350.0, "gyration_radius_root": 0.08,
                           "nonstructural_mass": rng.uniform(0.5, 1.5, 6)}, atol=1e-9, rtol=1e-9)
 
 
 def two_cell(rotor, n=5):
+    """Study B's spar on ``n`` elements, and the elements' r/R."""
     section = rotor.blade.sections[0].section
-    stations = np.linspace(0.2, 0.95, 4)
     comp = TwoCellBladeComp.from_section(section, float(rotor.chord(0.0)), num_segments=10, rotor=rotor,
-                                         num_elements=n, chord_stations=stations)
-    return comp, stations
+                                         num_elements=n)
+    return comp, element_midpoints(rotor, n) / rotor.radius
 
 
 def test_two_cell_spar_matches_the_files_chord_scaled_sections():
     """Study B's rotor file scales its two-cell section with the chord (Eq. 19); the spar from the
     same section with the root thicknesses at the root chord gives the same element properties."""
     rotor = load("chattopadhyay_gbh_study_b_rotor")
-    comp, stations = two_cell(rotor)
-    problem = run_component(comp, {"chord": rotor.chord(stations)})
-    x = element_midpoints(rotor, 5) / rotor.radius
+    comp, x = two_cell(rotor)
+    problem = run_component(comp, {"element_chord": rotor.chord(x)})
     expected = blade_properties(rotor, x)
     for name in ("EI_flap", "EI_lag", "GJ", "mass_per_length", "polar_inertia_per_length", "cg_offset",
                  "tension_center_offset", "aerodynamic_center_offset"):
@@ -103,10 +99,10 @@ def test_two_cell_spar_matches_the_files_chord_scaled_sections():
 
 def test_two_cell_spar_partials():
     rotor = load("chattopadhyay_gbh_study_b_rotor")
-    comp, stations = two_cell(rotor, n=3)
+    comp, x = two_cell(rotor, n=3)
     rng = np.random.default_rng(8)
     masses = comp.options["values"]["nonstructural_mass"] * rng.uniform(0.5, 1.5, (10, 2))
-    check_partials(comp, {"chord": 0.137 * (1 - 0.2 * stations), "chord_root": 0.14,
+    check_partials(comp, {"element_chord": 0.137 * (1 - 0.2 * x), "chord_root": 0.14,
                           "member_thickness_root": 1e-3 * rng.uniform(0.6, 1.2, 5), "nonstructural_mass": masses},
                    atol=1e-8, rtol=1e-8)
 
