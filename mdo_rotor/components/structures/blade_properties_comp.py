@@ -8,9 +8,9 @@ import openmdao.api as om
 
 from ...specs import RotorSpec
 from ...utils.stationwise import linear_interpolation_matrix
-from ..planform.parameterization_comps import claim
 from ..dynamics import beam_fe
 from ..dynamics.blade_modes_comp import PROPERTY_UNITS
+from ..planform.parameterization_comps import claim
 from .blade_properties import blade_properties
 
 ELEMENT_PROPERTIES = beam_fe.PROPERTY_NAMES        # what the modes and the loads take, per element
