@@ -26,6 +26,10 @@ GAMMA = 1.4
 EARTH_RADIUS = 6356766.0  # m, for geopotential altitude
 SEA_LEVEL_TEMPERATURE = 288.15  # K
 SEA_LEVEL_PRESSURE = 101325.0  # Pa
+# The standard's tabulated sea-level density and speed of sound (ISO 2533 Table 7): the defaults
+# of every analysis input (isa(0.0) reproduces them to 2e-7 and 1e-7).
+SEA_LEVEL_DENSITY = 1.225  # kg/m**3
+SEA_LEVEL_SPEED_OF_SOUND = 340.294  # m/s
 
 # Layer bases: geopotential altitude (m) and lapse rate (K/m), ISO 2533 Table 4.
 _LAYER_BASES = np.array([0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0])

@@ -11,11 +11,11 @@ from ..components.aerodynamics.bemt_comps import (
     PLANFORM,
     BEMTInflowComp,
     BEMTPerformanceComp,
+    declare_bemt_options,
     geometry_with,
     performance,
 )
 from ..components.planform.parameterization_comps import add_parameterizations
-from ..specs import RotorSpec
 
 TRIM_TARGETS = {"thrust": "N", "CT_sigma": None, "CP_sigma": None, "power": "W"}
 
@@ -35,13 +35,7 @@ class RotorPerformanceGroup(om.Group):
     """
 
     def initialize(self):
-        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
-        self.options.declare("num_radial", types=int, default=40, lower=2, desc="blade-element annuli")
-        self.options.declare("tip_loss", types=bool, default=True, desc="Prandtl tip loss")
-        self.options.declare("root_loss", types=bool, default=False, desc="Prandtl root loss")
-        self.options.declare("small_angle", types=bool, default=False, desc="small-angle helicopter BEMT")
-        self.options.declare("swirl_drag", types=bool, default=True,
-                             desc="the profile drag's torque in the swirl momentum balance (BEMTInflowComp)")
+        declare_bemt_options(self)
         self.options.declare("trim_to", default=None, values=(None, *TRIM_TARGETS),
                              desc="quantity the collective is trimmed to")
         self.options.declare("solidity", types=float, default=None, allow_none=True,

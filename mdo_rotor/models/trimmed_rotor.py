@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ..atmosphere import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from ..components.aerodynamics.camber_actuation_comp import CamberActuationComp
 from ..components.aerodynamics.inflow_comps import INFLOW_MODELS, FlightStateComp, InflowStatesComp
 from ..components.dynamics.blade_modes_comp import BladeModesComp
@@ -237,7 +238,7 @@ class TrimmedRotorGroup(om.Group):
         # one pass of the default LinearRunOnce carries total derivatives through it.
 
     def _camber_actuation(self, stations):
-        """The ``camber_actuation`` component on this analysis' grid (its ``num_nodes`` and
+        """The ``camber_actuation`` component on this analysis' grid (its ``num_azimuth`` and
         ``r_over_R`` are the collocation azimuths and the aerodynamic stations), or None."""
         actuation = self.options["camber_actuation"]
         if actuation is None:
@@ -246,7 +247,7 @@ class TrimmedRotorGroup(om.Group):
             raise ValueError("camber_actuation feeds the camber inputs: set camber=True")
         if not isinstance(actuation, CamberActuationComp):
             raise ValueError(f"camber_actuation must be a CamberActuationComp, not {type(actuation).__name__}")
-        actuation.options["num_nodes"] = self.num_azimuth
+        actuation.options["num_azimuth"] = self.num_azimuth
         actuation.options["r_over_R"] = np.asarray(stations, dtype=float)
         return actuation
 
@@ -323,8 +324,8 @@ class TrimmedRotorGroup(om.Group):
         if self.options["inflow"] == "prescribed":
             for name in ("inflow_0", "inflow_sin", "inflow_cos"):
                 self.set_input_defaults(name, 0.0)
-        self.set_input_defaults("density", 1.225, units="kg/m**3")
-        self.set_input_defaults("speed_of_sound", 340.294, units="m/s")
+        self.set_input_defaults("density", SEA_LEVEL_DENSITY, units="kg/m**3")
+        self.set_input_defaults("speed_of_sound", SEA_LEVEL_SPEED_OF_SOUND, units="m/s")
         for control, (units, *_rest) in CONTROLS.items():
             if control not in trim and control != "rotor_speed":
                 self.set_input_defaults(control, 0.0, units=units)
@@ -349,10 +350,7 @@ class TrimmedRotorGroup(om.Group):
         elif trim.get("collective") == "thrust":
             ct_sigma = inputs["trim.thrust_target"][0] / (density * rotor.disk_area * tip**2 * self.solidity)
         twist_root, twist_tip = twist_at_root_and_tip(rotor, self.options["num_radial"], inputs)
-        try:
-            lock = rotor.computed_lock_number(density)
-        except (TypeError, AttributeError, ValueError):
-            lock = 8.0
+        lock = classical.lock_number(rotor, density)
         slope = airfoil_lift_slope(rotor.airfoil_at(0.75))
         twist = twist_tip - twist_root
         fixed_collective = "collective" not in trim

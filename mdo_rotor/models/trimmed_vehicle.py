@@ -114,10 +114,7 @@ class TrimmedVehicleGroup(TrimmedRotorGroup):
         twist_root, twist_tip = twist_at_root_and_tip(rotor, self.options["num_radial"], inputs)
         twist = twist_tip - twist_root
         slope, cd0 = airfoil_lift_slope(rotor.airfoil_at(0.75)), profile_drag_coefficient(rotor)
-        try:
-            lock = rotor.computed_lock_number(density)
-        except (TypeError, AttributeError, ValueError):
-            lock = 8.0
+        lock = classical.lock_number(rotor, density)
         guess = {}
         if vehicle.configuration == "helicopter":
             thrust = np.hypot(W, drag)

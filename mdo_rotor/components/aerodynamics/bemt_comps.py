@@ -38,7 +38,8 @@ PLANFORM = {"chord": ("m", "chord"), "twist": ("rad", "built-in twist (the colle
             "sweep": ("rad", "sweep, aft positive")}
 
 
-def _declare_options(comp):
+def declare_bemt_options(comp):
+    """The options of the BEMT components and of the group that assembles them."""
     comp.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
     comp.options.declare("num_radial", types=int, default=40, lower=2, desc="blade-element annuli")
     comp.options.declare("tip_loss", types=bool, default=True, desc="Prandtl tip loss")
@@ -77,7 +78,7 @@ class BEMTInflowComp(om.ImplicitComponent):
     """
 
     def initialize(self):
-        _declare_options(self)
+        declare_bemt_options(self)
 
     def setup(self):
         _add_planform(self)
@@ -150,7 +151,7 @@ class BEMTPerformanceComp(om.ExplicitComponent):
     planform only, so one evaluation per field gives the whole row."""
 
     def initialize(self):
-        _declare_options(self)
+        declare_bemt_options(self)
         self.options.declare("solidity", types=float, default=None, allow_none=True,
                              desc="solidity for CT/sigma, CP/sigma (default: the rotor's)")
 

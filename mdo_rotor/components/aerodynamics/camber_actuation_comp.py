@@ -14,7 +14,7 @@ CAMBER_PER_UNIT_FORCE = 3.8e-4
 class CamberActuationComp(om.ExplicitComponent):
     """Camber deformation ``delta(psi, r) = sum_N A_{s,N} delta_bar cos(N psi + phase_{s,N})``
     over the blade segments ``s`` (a parabolic camber, maximum over chord at mid-chord), and its
-    rate ``d delta/dt = Omega d delta/dpsi``, at ``num_nodes`` equally spaced azimuths and the
+    rate ``d delta/dt = Omega d delta/dpsi``, at ``num_azimuth`` equally spaced azimuths and the
     radial stations ``r_over_R``.
 
     ``segment_edges`` (r/R, n_segments + 1) bound the segments; ``harmonics`` are the actuation
@@ -24,7 +24,7 @@ class CamberActuationComp(om.ExplicitComponent):
     """
 
     def initialize(self):
-        self.options.declare("num_nodes", types=int, lower=1, desc="equally spaced azimuth points")
+        self.options.declare("num_azimuth", types=int, lower=1, desc="equally spaced azimuth points")
         self.options.declare("r_over_R", types=np.ndarray, desc="radial stations")
         self.options.declare("segment_edges", types=(list, tuple, np.ndarray), desc="segment bounds, r/R")
         self.options.declare("harmonics", types=(list, tuple), default=(3,), desc="actuation harmonics N")
@@ -39,13 +39,13 @@ class CamberActuationComp(om.ExplicitComponent):
         self.segment = np.searchsorted(edges, x, side="right") - 1
         self.segment[(x < edges[0]) | (x > edges[-1])] = -1
         self.segment[np.isclose(x, edges[-1])] = edges.size - 2
-        self.psi = azimuths(self.options["num_nodes"])
+        self.psi = azimuths(self.options["num_azimuth"])
         self.N = np.array(self.options["harmonics"], dtype=float)
         shape = (edges.size - 1, self.N.size)
         self.add_input("amplitude", val=np.zeros(shape), desc="actuation amplitude per segment and harmonic")
         self.add_input("phase", val=np.zeros(shape), units="rad", desc="actuation phase per segment and harmonic")
         self.add_input("rotor_speed", val=1.0, units="rad/s", desc="rotor speed")
-        grid = (self.options["num_nodes"], x.size)
+        grid = (self.options["num_azimuth"], x.size)
         self.add_output("camber", val=np.zeros(grid), desc="camber deformation over chord")
         self.add_output("camber_rate", val=np.zeros(grid), units="1/s", desc="rate of the camber deformation")
 

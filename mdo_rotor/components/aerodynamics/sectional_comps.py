@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ...atmosphere import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from ...specs import RotorSpec
 from ...utils import stationwise
 from . import sectional
@@ -23,7 +24,7 @@ GRID_INPUTS = {
 
 
 def _declare_grid_options(comp):
-    comp.options.declare("num_nodes", types=int, lower=1, desc="azimuth (time) points")
+    comp.options.declare("num_azimuth", types=int, lower=1, desc="azimuth (time) points")
     comp.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
     comp.options.declare("r_over_R", types=np.ndarray, desc="radial stations")
     comp.options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
@@ -34,7 +35,7 @@ def _grid_geometry(comp):
     x = comp.options["r_over_R"]
     if rotor.chord is None or not rotor.airfoils:
         raise ValueError(f"{comp.msginfo}: rotor '{rotor.name}' needs a chord and an airfoil")
-    nn = comp.options["num_nodes"]
+    nn = comp.options["num_azimuth"]
     comp.shape = (nn, x.size)
     comp.size = nn * x.size
     comp.chord = np.broadcast_to(rotor.chord(x), comp.shape).ravel()
@@ -63,7 +64,7 @@ class SectionFlowComp(om.ExplicitComponent):
         for name in names:
             units, desc = GRID_INPUTS[name]
             self.add_input(name, val=np.zeros(self.shape), units=units, desc=desc)
-        self.add_input("speed_of_sound", val=340.3, units="m/s", desc="speed of sound")
+        self.add_input("speed_of_sound", val=SEA_LEVEL_SPEED_OF_SOUND, units="m/s", desc="speed of sound")
         self.add_output("inflow_angle", val=np.zeros(self.shape), units="rad", desc="atan2(u_p, u_t)")
         self.add_output("velocity", val=np.ones(self.shape), units="m/s", desc="resultant normal velocity")
         self.add_output("mach", val=np.zeros(self.shape), desc="normal Mach number")
@@ -135,7 +136,7 @@ class SectionLoadsComp(om.ExplicitComponent):
         for name, (units, desc) in grid.items():
             self.add_input(name, val=np.zeros(self.shape) if name != "velocity" else np.ones(self.shape),
                            units=units, desc=desc)
-        self.add_input("density", val=1.225, units="kg/m**3", desc="air density")
+        self.add_input("density", val=SEA_LEVEL_DENSITY, units="kg/m**3", desc="air density")
         for name, (units, desc) in LOAD_OUTPUTS.items():
             self.add_output(name, val=np.zeros(self.shape), units=units, desc=desc)
 

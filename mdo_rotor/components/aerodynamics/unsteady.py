@@ -52,12 +52,12 @@ class AttachedFlowLagComp(om.ImplicitComponent):
     periodic response (see the module docstring). Linear in the states; analytic partials."""
 
     def initialize(self):
-        self.options.declare("num_nodes", types=int, lower=3, desc="equally spaced azimuth points")
+        self.options.declare("num_azimuth", types=int, lower=3, desc="equally spaced azimuth points")
         self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with a chord")
         self.options.declare("r_over_R", types=np.ndarray, desc="radial stations")
 
     def setup(self):
-        nn, x = self.options["num_nodes"], self.options["r_over_R"]
+        nn, x = self.options["num_azimuth"], self.options["r_over_R"]
         self.shape = (nn, x.size)
         self.chord = np.broadcast_to(self.options["rotor"].chord(x), self.shape)
         self.D = derivative_matrix(nn)

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import openmdao.api as om
 from scipy.optimize import linear_sum_assignment
-
-from dataclasses import replace
 
 from ...specs import RotorSpec
 from ...utils.stationwise import linear_interpolation_matrix

@@ -7,6 +7,7 @@ from types import SimpleNamespace
 import numpy as np
 import openmdao.api as om
 
+from ...atmosphere import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from ...specs import RotorSpec
 from ...utils import stationwise
 from ...utils.spectral import azimuths, derivative_matrix
@@ -27,6 +28,24 @@ SCALAR_DESC = {"rotor_speed": "rotor speed", "advance_ratio": "advance ratio in 
 
 PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the quarter-chord line, aft positive"),
                   "twist": ("rad", "built-in twist (the collective is measured from it)")}
+
+
+def declare_grid_options(options, rigid_allowed: bool = False) -> None:
+    """The options every component of the periodic response shares (this one, the Floquet
+    analysis, the loads): ``rotor``, ``num_azimuth``, ``num_radial``, ``num_modes`` (0 allowed,
+    the default, with ``rigid_allowed``: a hingeless rigid blade), ``camber``, ``unsteady`` (the
+    attached-flow lag states, R. T. Jones' Wagner function) and ``tip_loss_factor``."""
+    options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
+    options.declare("num_azimuth", types=int, default=24, lower=4, desc="collocation azimuths")
+    options.declare("num_radial", types=int, default=10, lower=1, desc="aerodynamic annuli")
+    if rigid_allowed:
+        options.declare("num_modes", types=int, default=0, lower=0, desc="modes (0: rigid blade without hinges)")
+    else:
+        options.declare("num_modes", types=int, lower=1, desc="modes of the blade")
+    options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
+    options.declare("unsteady", types=bool, default=False, desc="attached-flow lag states")
+    options.declare("tip_loss_factor", types=float, default=1.0, lower=0.8, upper=1.0,
+                    desc="effective tip B: no lift outboard of B R (1: no tip loss)")
 
 
 def add_planform_inputs(component, defaults: dict) -> None:
@@ -67,15 +86,7 @@ class BladeResponseComp(om.ImplicitComponent):
     """
 
     def initialize(self):
-        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
-        self.options.declare("num_azimuth", types=int, default=24, lower=4, desc="collocation azimuths")
-        self.options.declare("num_radial", types=int, default=10, lower=1, desc="aerodynamic annuli")
-        self.options.declare("num_modes", types=int, lower=1, desc="modes of the blade")
-        self.options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
-        self.options.declare("unsteady", types=bool, default=False,
-                             desc="attached-flow lag states (R. T. Jones' Wagner function) as further states")
-        self.options.declare("tip_loss_factor", types=float, default=1.0, lower=0.8, upper=1.0,
-                             desc="effective tip B: no lift outboard of B R (1: no tip loss)")
+        declare_grid_options(self.options)
 
     def setup_geometry(self):
         """Grid, section data and the names of the point inputs and lag states (no variables), so
@@ -106,7 +117,8 @@ class BladeResponseComp(om.ImplicitComponent):
         for kind in AERO_SHAPES:
             component.add_input(f"aero_{kind}", val=np.zeros((n_m, n_a)), desc=f"mode shapes at the aero points: {kind}")
         for name in pr.AERO_SCALARS:
-            default = {"rotor_speed": rotor.rotor_speed, "density": 1.225, "speed_of_sound": 340.3}.get(name, 0.0)
+            default = {"rotor_speed": rotor.rotor_speed, "density": SEA_LEVEL_DENSITY,
+                       "speed_of_sound": SEA_LEVEL_SPEED_OF_SOUND}.get(name, 0.0)
             component.add_input(name, val=default, units=SCALAR_UNITS.get(name), desc=SCALAR_DESC[name])
         add_planform_inputs(component, self.planform)
         if self.options["camber"]:

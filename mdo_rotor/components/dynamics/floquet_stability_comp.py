@@ -7,9 +7,8 @@ import numpy as np
 import openmdao.api as om
 from scipy.optimize import linear_sum_assignment
 
-from ...specs import RotorSpec
 from . import floquet
-from .blade_response_comp import BladeResponseComp
+from .blade_response_comp import BladeResponseComp, declare_grid_options
 
 
 class FloquetStabilityComp(om.ExplicitComponent):
@@ -36,14 +35,7 @@ class FloquetStabilityComp(om.ExplicitComponent):
     """
 
     def initialize(self):
-        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
-        self.options.declare("num_azimuth", types=int, default=24, lower=4, desc="collocation azimuths")
-        self.options.declare("num_radial", types=int, default=10, lower=1, desc="aerodynamic annuli")
-        self.options.declare("num_modes", types=int, lower=1, desc="modes of the blade")
-        self.options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
-        self.options.declare("unsteady", types=bool, default=False, desc="attached-flow lag states")
-        self.options.declare("tip_loss_factor", types=float, default=1.0, lower=0.8, upper=1.0,
-                             desc="effective tip B")
+        declare_grid_options(self.options)
         self.options.declare("mode_types", default=None, allow_none=True, recordable=False,
                              desc="flap / lag / torsion of each mode of the basis: a tuple, a callable "
                                   "returning it, or None for the discrete input mode_types")

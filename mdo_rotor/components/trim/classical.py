@@ -17,6 +17,19 @@ import numpy as np
 from scipy.optimize import brentq
 
 
+TYPICAL_LOCK_NUMBER = 8.0      # the guess's Lock number when the rotor's cannot be computed
+
+
+def lock_number(rotor, density) -> float:
+    """The rotor's Lock number at ``density`` (kg/m^3), or :data:`TYPICAL_LOCK_NUMBER` when its
+    definition lacks what it needs (a chord, an airfoil's lift slope, the blade's inertia): the
+    classical guess only needs its order of magnitude."""
+    try:
+        return float(rotor.computed_lock_number(density))
+    except (TypeError, AttributeError, ValueError):
+        return TYPICAL_LOCK_NUMBER
+
+
 def thrust_and_flapping(theta_0, theta_1c, theta_1s, theta_tw, inflow, mu, lock_number, lift_slope, solidity):
     """CT and (beta_0, beta_1c, beta_1s) of the classical equations of the module docstring."""
     ct = solidity * lift_slope / 2.0 * (theta_0 * (1 / 3 + mu**2 / 2) + theta_tw * (1 + mu**2) / 4

@@ -7,12 +7,12 @@ from types import SimpleNamespace
 import numpy as np
 import openmdao.api as om
 
-from ...specs import RotorSpec
+from ...atmosphere import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from ...utils import stationwise
 from ...utils.spectral import azimuths, derivative_matrix
 from ..dynamics import modal_sampling
 from ..dynamics import periodic_response as pr
-from ..dynamics.blade_response_comp import SCALAR_DESC, SCALAR_UNITS, add_planform_inputs
+from ..dynamics.blade_response_comp import SCALAR_DESC, SCALAR_UNITS, add_planform_inputs, declare_grid_options
 
 AERO_SHAPES = ("w", "w1", "v", "v1", "pitch")
 INERTIAL_SHAPES = ("w", "v", "pitch")
@@ -71,15 +71,8 @@ class RotorLoadsComp(om.ExplicitComponent):
     """
 
     def initialize(self):
-        self.options.declare("rotor", types=RotorSpec, recordable=False, desc="rotor with chord and airfoils")
-        self.options.declare("num_azimuth", types=int, default=24, lower=4, desc="collocation azimuths")
-        self.options.declare("num_radial", types=int, default=10, lower=1, desc="aerodynamic annuli")
+        declare_grid_options(self.options, rigid_allowed=True)
         self.options.declare("num_elements", types=int, default=10, lower=1, desc="structural mesh elements")
-        self.options.declare("num_modes", types=int, default=0, lower=0, desc="modes (0: rigid blade without hinges)")
-        self.options.declare("camber", types=bool, default=False, desc="camber-morphing inputs")
-        self.options.declare("unsteady", types=bool, default=False, desc="attached-flow lag states as inputs")
-        self.options.declare("tip_loss_factor", types=float, default=1.0, lower=0.8, upper=1.0,
-                             desc="effective tip B: no lift outboard of B R (1: no tip loss)")
         self.options.declare("outputs", default="performance", values=("performance", "vibratory"),
                              desc="which outputs")
         self.options.declare("solidity", types=float, default=None, allow_none=True,
@@ -126,7 +119,8 @@ class RotorLoadsComp(om.ExplicitComponent):
         for name, (units, desc) in ELEMENT_PROPERTIES.items():
             self.add_input(name, val=np.zeros(n_e), units=units, desc=desc)
         for name in pr.AERO_SCALARS:
-            default = {"rotor_speed": rotor.rotor_speed, "density": 1.225, "speed_of_sound": 340.3}.get(name, 0.0)
+            default = {"rotor_speed": rotor.rotor_speed, "density": SEA_LEVEL_DENSITY,
+                       "speed_of_sound": SEA_LEVEL_SPEED_OF_SOUND}.get(name, 0.0)
             self.add_input(name, val=default, units=SCALAR_UNITS.get(name), desc=SCALAR_DESC[name])
         add_planform_inputs(self, self.planform)
         self.point_inputs = []
@@ -146,7 +140,7 @@ class RotorLoadsComp(om.ExplicitComponent):
             self.add_input("shaft_angle", val=0.0, units="rad", desc="shaft angle, positive tilting the disk aft")
             # Scaled by the loads of CT/sigma = 1 at the rotor's own speed, so the Newton norms of
             # the trim loop weigh forces, moments and modal residuals alike.
-            force = 1.225 * rotor.disk_area * rotor.tip_speed**2 * self.solidity
+            force = SEA_LEVEL_DENSITY * rotor.disk_area * rotor.tip_speed**2 * self.solidity
             refs = {"N": force, "N*m": force * rotor.radius, "W": force * rotor.tip_speed}
             for name, (units, desc) in PERFORMANCE.items():
                 self.add_output(name, val=0.0, units=units, desc=desc, ref=refs.get(units, 1.0))

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ...atmosphere import SEA_LEVEL_DENSITY
 from ...specs import VehicleSpec
 from . import vehicle as kernel
 from .vehicle import HUB_OUTPUTS
@@ -71,7 +72,7 @@ def equation_scales(vehicle: VehicleSpec, solidity: float) -> dict:
     the rotor radius, the torque and hub moments over ``rho_0 A (Omega R)^2 sigma R``."""
     rotor = vehicle.main_rotor
     W = vehicle.gross_weight
-    torque_scale = 1.225 * rotor.disk_area * rotor.tip_speed**2 * solidity * rotor.radius
+    torque_scale = SEA_LEVEL_DENSITY * rotor.disk_area * rotor.tip_speed**2 * solidity * rotor.radius
     return {"F_x": W, "F_y": W, "F_z": W, "M_x": W * rotor.radius, "M_y": W * rotor.radius, "M_z": W * rotor.radius,
             "torque": torque_scale, "hub_roll": torque_scale, "hub_pitch": torque_scale}
 
@@ -90,7 +91,7 @@ def add_equilibrium_inputs(component, vehicle: VehicleSpec, variables) -> None:
         component.add_input(name, val=0.0, units="N" if name.endswith(("thrust", "force")) else "N*m",
                             desc=f"main rotor {name}")
     component.add_input("flight_speed", val=0.0, units="m/s", desc="flight speed")
-    component.add_input("density", val=1.225, units="kg/m**3", desc="air density")
+    component.add_input("density", val=SEA_LEVEL_DENSITY, units="kg/m**3", desc="air density")
     component.add_input("climb_angle", val=0.0, units="rad", desc="flight-path angle, climbing")
     for name in variables:
         units, _, _, desc = VEHICLE_VARIABLES[name]

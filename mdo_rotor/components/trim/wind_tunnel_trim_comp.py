@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ...atmosphere import SEA_LEVEL_DENSITY
+
 # control: (units, lower, upper, description); the rotor-speed bounds are factors of the
 # rotor's own speed. The collective reaches about 1.1 rad on a proprotor in cruise.
 CONTROLS = {
@@ -56,7 +58,7 @@ class WindTunnelTrimComp(om.ImplicitComponent):
                 raise ValueError(f"{self.msginfo}: unknown trim target '{target}' (one of {', '.join(TARGETS)})")
         if len(set(trim.values())) != len(trim):
             raise ValueError(f"{self.msginfo}: each trim target may be used once, got {trim}")
-        force = 1.225 * rotor.disk_area * rotor.tip_speed**2 * self.options["solidity"]
+        force = SEA_LEVEL_DENSITY * rotor.disk_area * rotor.tip_speed**2 * self.options["solidity"]
         self.scales = {"force": force, "moment": force * rotor.radius, "one": 1.0}
         added = set()
         for control, target in trim.items():

@@ -39,7 +39,7 @@ def test_spectral_derivative_is_exact_for_resolved_harmonics():
 
 @pytest.mark.parametrize("camber", [False, True])
 def test_section_flow_partials(camber):
-    check_partials(SectionFlowComp(num_nodes=4, rotor=load("kumar2010_hart2_rotor"), r_over_R=X, camber=camber),
+    check_partials(SectionFlowComp(num_azimuth=4, rotor=load("kumar2010_hart2_rotor"), r_over_R=X, camber=camber),
                    grid_inputs(4, camber), atol=1e-10, rtol=1e-10)
 
 
@@ -54,7 +54,7 @@ def test_section_loads_partials(unsteady, camber):
         inputs.update(lag_state_1=RNG.uniform(-0.01, 0.01, shape), lag_state_2=RNG.uniform(-0.01, 0.01, shape))
     if camber:
         inputs["camber"] = RNG.uniform(-1e-3, 1e-3, shape)
-    check_partials(SectionLoadsComp(num_nodes=4, rotor=load("kumar2010_hart2_rotor"), r_over_R=X,
+    check_partials(SectionLoadsComp(num_azimuth=4, rotor=load("kumar2010_hart2_rotor"), r_over_R=X,
                                     unsteady=unsteady, camber=camber), inputs, atol=1e-8, rtol=1e-9)
 
 
@@ -62,7 +62,7 @@ def test_quasi_steady_lift_with_pitch_rate():
     """Thin airfoil: circulatory lift at the three-quarter chord, cl = 2 pi (alpha + c theta_dot/(2U))."""
     inputs = {"u_t": np.full((1, 3), 150.0), "u_p": np.zeros((1, 3)), "theta": np.full((1, 3), 0.05),
               "theta_dot": np.full((1, 3), 3.0), "speed_of_sound": 340.3}
-    flow = run_component(SectionFlowComp(num_nodes=1, rotor=THIN_ROTOR, r_over_R=X), inputs)
+    flow = run_component(SectionFlowComp(num_azimuth=1, rotor=THIN_ROTOR, r_over_R=X), inputs)
     assert flow.get_val("alpha_qs") == pytest.approx(np.full((1, 3), 0.05 + 0.121 * 3.0 / (2 * 150.0)))
 
 
@@ -75,9 +75,9 @@ def test_camber_increments_follow_thin_airfoil_theory():
             "theta_dot": np.zeros(shape), "speed_of_sound": 340.3, "camber_rate": np.zeros(shape)}
     loads = {}
     for delta in (0.0, 3.8e-4):
-        flow = run_component(SectionFlowComp(num_nodes=1, rotor=THIN_ROTOR, r_over_R=X, camber=True),
+        flow = run_component(SectionFlowComp(num_azimuth=1, rotor=THIN_ROTOR, r_over_R=X, camber=True),
                              {**base, "camber": np.full(shape, delta)})
-        section = run_component(SectionLoadsComp(num_nodes=1, rotor=THIN_ROTOR, r_over_R=X, camber=True), {
+        section = run_component(SectionLoadsComp(num_azimuth=1, rotor=THIN_ROTOR, r_over_R=X, camber=True), {
             "alpha_qs": flow.get_val("alpha_qs"), "inflow_angle": flow.get_val("inflow_angle"),
             "velocity": flow.get_val("velocity"), "mach": flow.get_val("mach"), "camber": np.full(shape, delta)})
         loads[delta] = (section.get_val("cl"), section.get_val("cm"))
@@ -89,7 +89,7 @@ def test_camber_increments_follow_thin_airfoil_theory():
 def test_camber_actuation_law_and_partials():
     """delta = sum A delta_bar cos(N psi + phase) on each segment; rate = Omega d delta/dpsi."""
     x = np.array([0.25, 0.4, 0.6, 0.85, 0.99])
-    comp = CamberActuationComp(num_nodes=12, r_over_R=x, segment_edges=[0.22, 0.415, 0.61, 0.805, 1.0],
+    comp = CamberActuationComp(num_azimuth=12, r_over_R=x, segment_edges=[0.22, 0.415, 0.61, 0.805, 1.0],
                                harmonics=(2, 3))
     amplitude, phase = RNG.uniform(0.5, 2.0, (4, 2)), RNG.uniform(0, 2 * np.pi, (4, 2))
     problem = check_partials(comp, {"amplitude": amplitude, "phase": phase, "rotor_speed": 109.0}, atol=1e-10, rtol=1e-9)
@@ -118,7 +118,7 @@ def test_attached_flow_states_against_theodorsen():
     for harmonic, speed in ((1, 20.0), (3, 40.0), (5, 30.0)):
         k = harmonic * omega * 0.1 / speed
         alpha = np.tile(0.05 * np.sin(harmonic * psi)[:, None], (1, 2))
-        problem = run_component(AttachedFlowLagComp(num_nodes=nn, rotor=rotor, r_over_R=np.array([0.5, 0.8])), {
+        problem = run_component(AttachedFlowLagComp(num_azimuth=nn, rotor=rotor, r_over_R=np.array([0.5, 0.8])), {
             "alpha_qs": alpha, "velocity": np.full((nn, 2), speed), "mach": np.zeros((nn, 2)), "rotor_speed": omega})
         problem.model.comp.solve_nonlinear(problem.model.comp._inputs, problem.model.comp._outputs)
         effective = alpha - problem.get_val("lag_state_1") - problem.get_val("lag_state_2")
@@ -137,8 +137,8 @@ def test_attached_flow_partials_and_steady_limit():
     inputs = {"alpha_qs": RNG.uniform(-0.1, 0.1, shape), "velocity": RNG.uniform(80, 200, shape),
               "mach": RNG.uniform(0.2, 0.6, shape), "rotor_speed": 109.0,
               "lag_state_1": RNG.uniform(-0.01, 0.01, shape), "lag_state_2": RNG.uniform(-0.01, 0.01, shape)}
-    check_partials(AttachedFlowLagComp(num_nodes=nn, rotor=rotor, r_over_R=X), inputs, atol=1e-9, rtol=1e-9)
-    steady = run_component(AttachedFlowLagComp(num_nodes=nn, rotor=rotor, r_over_R=X), {
+    check_partials(AttachedFlowLagComp(num_azimuth=nn, rotor=rotor, r_over_R=X), inputs, atol=1e-9, rtol=1e-9)
+    steady = run_component(AttachedFlowLagComp(num_azimuth=nn, rotor=rotor, r_over_R=X), {
         "alpha_qs": np.full(shape, 0.1), "velocity": np.full(shape, 150.0), "mach": np.full(shape, 0.4),
         "rotor_speed": 109.0})
     comp = steady.model.comp
@@ -176,8 +176,8 @@ def test_unfused_components_reproduce_the_fused_airloads_of_the_response():
     theta_dot = omega * (-s["cyclic_cos"] * np.sin(P) + s["cyclic_sin"] * np.cos(P))
     theta_ddot = omega**2 * (-s["cyclic_cos"] * np.cos(P) - s["cyclic_sin"] * np.sin(P))
     problem = om.Problem(reports=False)
-    problem.model.add_subsystem("flow", SectionFlowComp(num_nodes=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
-    problem.model.add_subsystem("loads", SectionLoadsComp(num_nodes=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
+    problem.model.add_subsystem("flow", SectionFlowComp(num_azimuth=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
+    problem.model.add_subsystem("loads", SectionLoadsComp(num_azimuth=n_az, rotor=rotor, r_over_R=x), promotes=["*"])
     problem.setup()
     for name, value in {"u_t": omega * R + 0.3 * tip * np.sin(P), "u_p": inflow * tip, "theta": theta,
                         "theta_dot": theta_dot, "theta_ddot": theta_ddot, "plunge_acceleration": 0 * P,
