@@ -24,7 +24,7 @@ import timeit  # noqa: E402
 import numpy as np  # noqa: E402
 import openmdao.api as om  # noqa: E402
 
-from seed002 import REFERENCE_MASS, TABLE_1, add_rotor, set_condition  # noqa: E402
+from seed002 import TABLE_1, add_rotor, set_condition  # noqa: E402
 
 from mdo_rotor.api import HubLoadIndexComp  # noqa: E402
 
@@ -33,9 +33,9 @@ def build() -> om.Problem:
     problem = om.Problem(reports=False)
     model = problem.model
     rotor = add_rotor(model)
-    force = REFERENCE_MASS * rotor.rotor_speed**2 * rotor.radius**2
-    model.add_subsystem("index", HubLoadIndexComp(max_harmonic=8, force_reference=force,
-                                                  moment_reference=force * rotor.radius, vibration_harmonic=4),
+    scales = rotor.reference_scales()
+    model.add_subsystem("index", HubLoadIndexComp(max_harmonic=8, force_reference=scales["force"],
+                                                  moment_reference=scales["moment"], vibration_harmonic=4),
                         promotes=["*"])
     model.add_design_var("chord", lower=0.1, upper=0.5)
     model.add_design_var("twist", indices=[0, 2, 4, 6, 8, 9], lower=-0.5, upper=0.5)

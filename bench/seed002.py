@@ -11,7 +11,7 @@ from mdo_rotor.api import TrimmedRotorGroup, UniformBladeComp, load
 
 DESIGN = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")
 TABLE_1 = {"EI_flap_nd": 0.0108, "EI_lag_nd": 0.0268, "GJ_nd": 0.00615, "mass_nd": 1.0}
-REFERENCE_MASS = 6.46          # kg/m, m0 of Table 1
+REFERENCE_MASS = load("murugan2005_rotor").reference_scales()["mass_per_length"]   # kg/m, m0 of Table 1
 GYRATION_RADIUS = 0.0283       # k_m/R of the rotor file
 
 

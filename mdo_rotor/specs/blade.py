@@ -86,6 +86,7 @@ class BladeProperties:
     sections: tuple[SectionStation, ...] = ()
     scale_with_chord: bool = False
     rigid: bool = False
+    reference_mass_per_length: float | None = None      # m0 (kg/m) of a nondimensional definition
 
     def blade_mass(self, r_start: float, radius: float, num_points: int = 2001) -> float:
         """Mass (kg) of one blade from ``r_start`` (m) to the tip, from ``mass_per_length``."""
@@ -147,7 +148,8 @@ def parse_blade(fields: Fields, *, radius: float, rotor_speed: float, root_r: fl
     if uniform:
         source.finish()
     fields.finish()
-    return BladeProperties("uniform" if uniform else "distributions", rigid=rigid, **values)
+    return BladeProperties("uniform" if uniform else "distributions", rigid=rigid,
+                           reference_mass_per_length=scales.get("mass_per_length"), **values)
 
 
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..atmosphere import SEA_LEVEL_DENSITY
 from .airfoil import ANGLE_HINT
 from .blade import BladeProperties, parse_blade
 from .distribution import SpanwiseDistribution, parse_distribution
@@ -36,7 +37,6 @@ from .limits import ControlLimits, parse_control_limits
 from .reader import Fields
 
 HUB_TYPES = ("articulated", "hingeless", "teetering", "gimballed")
-SEA_LEVEL_DENSITY = 1.225  # kg/m**3, ISA
 LOCK_NUMBER_TOLERANCE = 0.05
 
 
@@ -132,6 +132,23 @@ class RotorSpec:
         """
         x = np.linspace(0.0, 1.0, 2001)
         return float(3.0 * np.trapezoid(self.chord(x) * x**2, x))
+
+    def reference_scales(self, reference_mass_per_length: float | None = None) -> dict:
+        """The nondimensionalization of seed 002 (Murugan & Ganguli 2005, Table 1) for this rotor:
+        with ``m0`` the blade's reference mass per length (its ``nondimensional`` block, or the
+        argument), ``mass_per_length`` m0 (kg/m), ``stiffness`` m0 Omega^2 R^4 (N m^2), ``force``
+        m0 Omega^2 R^2 (N), ``moment`` m0 Omega^2 R^3 (N m), ``polar_inertia_per_length`` m0 R^2
+        (kg m^2/m) and ``length`` R (m), at the rotor's own speed."""
+        m0 = reference_mass_per_length
+        if m0 is None:
+            m0 = None if self.blade is None else self.blade.reference_mass_per_length
+        if m0 is None:
+            raise ValueError(f"rotor '{self.name}' has no reference mass per length (a blade 'nondimensional' "
+                             "block); give it")
+        omega, radius = self.rotor_speed, self.radius
+        force = m0 * omega**2 * radius**2
+        return {"mass_per_length": m0, "stiffness": force * radius**2, "force": force, "moment": force * radius,
+                "polar_inertia_per_length": m0 * radius**2, "length": radius}
 
     def solidity(self) -> float:
         """Thrust-weighted solidity N_b c_e / (pi R); equals N_b c / (pi R) for constant chord."""

@@ -79,7 +79,7 @@ from mdo_rotor.study_output import json_ready
 VEHICLE = "murugan2005_helicopter"
 DESIGN_VARIABLES = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")
 BASELINE = (0.0108, 0.0268, 0.00615, 1.0)                # Table 1
-REFERENCE_MASS = 6.46                                     # m0, kg/m, Table 1
+REFERENCE_MASS = load(VEHICLE).main_rotor.reference_scales()["mass_per_length"]   # m0, kg/m, Table 1
 ADVANCE_RATIO = 0.3
 GYRATION_RADIUS = 0.0283                                  # k_m/R: first torsion 4.551/rev (digest 2.2)
 MODE_COUNTS = {"flap": 4, "lag": 4, "torsion": 2}         # the paper's normal-mode basis
@@ -215,9 +215,8 @@ def percent_change(value, reference) -> float:
 @functools.lru_cache(maxsize=1)
 def load_reference() -> tuple:
     """``(m0 Omega^2 R^2 (N), m0 Omega^2 R^3 (N*m))`` of Table 1's rotor."""
-    rotor = load(VEHICLE).main_rotor
-    force = REFERENCE_MASS * rotor.rotor_speed**2 * rotor.radius**2
-    return force, force * rotor.radius
+    scales = load(VEHICLE).main_rotor.reference_scales()
+    return scales["force"], scales["moment"]
 
 
 # -- the analysis -----------------------------------------------------------------------------

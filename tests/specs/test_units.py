@@ -119,3 +119,21 @@ def test_unit_grammar_accepts_what_it_documents(units, expected):
 def test_number_and_units_string_uses_the_same_grammar():
     with pytest.raises(DefinitionError, match="'ft' and 'ft' must be joined"):
         convert("16.2 ft ft", "m")
+
+
+def test_reference_scales_of_a_nondimensional_blade():
+    """Seed 002, Table 1: m0 = 6.46 kg/m, Omega R = 198.12 m/s, R = 4.94 m give m0 Omega^2 R^4 =
+    6.1879e6 N m^2 and m0 Omega^2 R^2 = 253,565 N; a blade given in SI has no m0 unless one is
+    passed."""
+    from mdo_rotor.specs import load
+
+    scales = load("murugan2005_rotor").reference_scales()
+    assert scales["mass_per_length"] == 6.46
+    assert scales["stiffness"] == pytest.approx(6.46 * 198.12**2 * 4.94**2, rel=1e-14)
+    assert scales["stiffness"] == pytest.approx(6.1879e6, rel=1e-4)
+    assert scales["force"] == pytest.approx(253_565.0, rel=1e-5)
+    assert scales["moment"] == pytest.approx(253_565.0 * 4.94, rel=1e-5)
+    heli = load("schank2008_helicopter_main_rotor")
+    with pytest.raises(ValueError, match="no reference mass per length"):
+        heli.reference_scales()
+    assert heli.reference_scales(2.0)["force"] == pytest.approx(2.0 * heli.tip_speed**2, rel=1e-12)
