@@ -37,8 +37,8 @@ from openmdao.utils.units import convert_units
 from smt.sampling_methods import LHS
 from smt.surrogate_models import GENN
 
-from ...optimization.doe import central_composite_design, coded_scale
 from ...specs import BoxBeamSection, load
+from ...utils.experimental_designs import central_composite_design, coded_scale
 from ..structures.recovery import STRAIN_COMPONENTS
 from ..structures.section_strain_comp import LOAD_INPUTS, SectionStrainComp
 
