@@ -30,18 +30,26 @@ Every public function returns plain dicts, lists, floats and strings (JSON-seria
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 
 import numpy as np
+import yaml
 
-from mdo_rotor.optimization.laminate_ga import (SEED002_DIMENSION_BOUNDS, SEED002_PLIES_PER_WALL,
-                                                SEED002_PLY_THICKNESS, laminate_design_problem, run_laminate_design,
-                                                wall_layup)
+from mdo_rotor.api import load
+from mdo_rotor.optimization.laminate_ga import (
+    SEED002_DIMENSION_BOUNDS,
+    SEED002_PLIES_PER_WALL,
+    SEED002_PLY_THICKNESS,
+    laminate_design_problem,
+    run_laminate_design,
+    wall_layup,
+)
 
 INCH = 0.0254                                   # m
-TIP_SPEED = 198.12                              # m/s, Omega R, Table 1
-RADIUS = 4.94                                   # m, Table 1
-M0 = 6.46                                       # kg/m, reference mass per length, Table 1
-STIFFNESS_REFERENCE = M0 * TIP_SPEED**2 * RADIUS**2     # m0 Omega^2 R^4 = m0 (Omega R)^2 R^2, N*m**2
+# Table 1's nondimensionalization, from the rotor file (R = 4.94 m, Omega R = 198.12 m/s, m0 = 6.46 kg/m)
+_SCALES = load("murugan2005_rotor").reference_scales()
+M0 = _SCALES["mass_per_length"]                 # kg/m, reference mass per length
+STIFFNESS_REFERENCE = _SCALES["stiffness"]      # m0 Omega^2 R^4, N*m**2
 
 MATERIALS = ("graphite_epoxy", "boron_epoxy", "s_glass_epoxy")          # Table 6
 MATERIAL_LABELS = {"graphite_epoxy": "Graphite/epoxy", "boron_epoxy": "Boron/epoxy",
@@ -55,48 +63,10 @@ FULL_SEARCH = {"num_runs": 16, "max_gen": 10, "bits": 8, "refine": True}  # assu
 QUICK_SEARCH = {"num_runs": 3, "max_gen": 6, "bits": 8, "refine": True}
 
 # Seed 002, Tables 7-10 (breadth and height in inches, theta_1..theta_7 in deg as printed, a 45 being a
-# +-45 pair; masses in kg/m). Targets: Table 1 (baseline), Table 2 (vibration optimum), the text's
-# unconstrained stability optimum, and Table 5's c = 5 % row ("designed for 6.5 % increase in damping").
-PUBLISHED_TABLES = {
-    7: {"title": "BO105 baseline box-beam design", "upper_level": "baseline (Table 1)",
-        "target": {"EI_flap": 0.0108, "EI_lag": 0.0268, "GJ": 0.00615, "mass": 1.0},
-        "materials": {
-            "graphite_epoxy": {"width_in": 4.71, "height_in": 2.60, "theta": [0, 0, 90, 45, 0, 45, 45],
-                               "box_mass": 1.7103, "nonstructural_mass": 4.7497},
-            "boron_epoxy": {"width_in": 4.21, "height_in": 2.35, "theta": [0, 0, 45, 45, 45, 90, 0],
-                            "box_mass": 2.1139, "nonstructural_mass": 4.3461},
-            "s_glass_epoxy": {"width_in": 6.91, "height_in": 3.85, "theta": [0, 90, 45, 0, 45, 90, 90],
-                              "box_mass": 3.6969, "nonstructural_mass": 2.7631}}},
-    8: {"title": "BO105 optimal box-beam design for vibration reduction", "upper_level": "vibration optimum (Table 2)",
-        "target": {"EI_flap": 0.0062, "EI_lag": 0.0134, "GJ": 0.0033, "mass": 1.0999},
-        "materials": {
-            "graphite_epoxy": {"width_in": 4.27, "height_in": 2.69, "theta": [0, 90, 90, 0, 45, 90, 90],
-                               "box_mass": 1.6232, "nonstructural_mass": 5.4822},
-            "boron_epoxy": {"width_in": 3.31, "height_in": 2.00, "theta": [0, 0, 90, 0, 45, 45, 45],
-                            "box_mass": 1.6955, "nonstructural_mass": 5.4098},
-            "s_glass_epoxy": {"width_in": 5.44, "height_in": 3.32, "theta": [0, 45, 90, 90, 0, 45, 90],
-                              "box_mass": 2.9959, "nonstructural_mass": 4.1095}}},
-    9: {"title": "Optimal box-beam design for unconstrained stability",
-        "upper_level": "unconstrained stability optimum (text)",
-        "target": {"EI_flap": 0.0081, "EI_lag": 0.0335, "GJ": 0.0046, "mass": 0.75},
-        "materials": {
-            "graphite_epoxy": {"width_in": 4.95, "height_in": 2.09, "theta": [0, 45, 0, 45, 0, 45, 0],
-                               "box_mass": 1.6433, "nonstructural_mass": 3.2017},
-            "boron_epoxy": {"width_in": 4.84, "height_in": 2.03, "theta": [0, 90, 0, 0, 45, 45, 90],
-                            "box_mass": 2.2152, "nonstructural_mass": 2.6298},
-            "s_glass_epoxy": {"width_in": 6.98, "height_in": 3.16, "theta": [0, 0, 0, 45, 45, 90, 90],
-                              "box_mass": 3.4815, "nonstructural_mass": 1.3635}}},
-    10: {"title": "Optimal box-beam design for constrained stability",
-         "upper_level": "constrained stability optimum, c = 5 % (Table 5)",
-         "target": {"EI_flap": 0.0081, "EI_lag": 0.0335, "GJ": 0.0051, "mass": 1.1847},
-         "materials": {
-             "graphite_epoxy": {"width_in": 4.96, "height_in": 2.15, "theta": [0, 45, 0, 0, 45, 0, 45],
-                                "box_mass": 1.6607, "nonstructural_mass": 5.9925},
-             "boron_epoxy": {"width_in": 4.66, "height_in": 2.00, "theta": [0, 45, 45, 0, 45, 0, 90],
-                             "box_mass": 2.1467, "nonstructural_mass": 5.5064},
-             "s_glass_epoxy": {"width_in": 6.90, "height_in": 3.01, "theta": [0, 45, 0, 45, 0, 0, 45],
-                               "box_mass": 3.4016, "nonstructural_mass": 4.2516}}},
-}
+# +-45 pair; masses in kg/m), typed once in the data file beside this study. Targets: Table 1
+# (baseline), Table 2 (vibration optimum), the text's unconstrained stability optimum, and Table 5's
+# c = 5 % row ("designed for 6.5 % increase in damping").
+PUBLISHED_TABLES = yaml.safe_load((Path(__file__).with_name("published_tables.yaml")).read_text(encoding="utf-8"))["tables"]
 
 
 def published_group_counts(table: int, material: str) -> dict:

@@ -4,15 +4,24 @@ stiffnesses, reproducibility, bad input, and (slow) the twelve box beams of Tabl
 
 import dataclasses
 import functools
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from openmdao.utils.assert_utils import assert_check_totals
 
 from mdo_rotor.components.structures.discrete_box_beam_comp import DiscreteBoxBeamComp
-from mdo_rotor.optimization.laminate_ga import (PLY_ANGLE_CHOICES, LaminateDesign, StiffnessMismatchComp,
-                                                laminate_design_problem, num_groups_for, ply_codes,
-                                                run_laminate_design, wall_layup)
+from mdo_rotor.optimization.laminate_ga import (
+    PLY_ANGLE_CHOICES,
+    LaminateDesign,
+    StiffnessMismatchComp,
+    laminate_design_problem,
+    num_groups_for,
+    ply_codes,
+    run_laminate_design,
+    wall_layup,
+)
 from mdo_rotor.specs import load
 from mdo_rotor.utils.testing import check_partials, run_component
 
@@ -248,26 +257,16 @@ def test_material_needs_plies_and_default_bounds():
 
 # m0 Omega^2 R^4 of Table 1 (the stiffness reference) and m0 from the built-in seed 002 rotor.
 ROTOR = load("murugan2005_rotor")
-M0 = float(ROTOR.blade.mass_per_length.values[0])                      # 6.46 kg/m, m/m0 = 1
-REFERENCE = M0 * ROTOR.rotor_speed**2 * ROTOR.radius**4
-# Table -> (EI_y, EI_z, GJ) / (m0 Omega^2 R^4) and m/m0: Tables 1, 2 and 5 (c = 5 %), as used for Tables 7-10.
-TABLE_TARGETS = {7: ((0.0108, 0.0268, 0.00615), 1.0), 8: ((0.0062, 0.0134, 0.0033), 1.0999),
-                 9: ((0.0081, 0.0335, 0.0046), 0.75), 10: ((0.0081, 0.0335, 0.0051), 1.1847)}
-# Table -> material -> (breadth in, height in, theta_1..theta_7 deg, non-structural mass kg/m), Tables 7-10.
-PUBLISHED = {
-    7: {"graphite_epoxy": (4.71, 2.60, (0, 0, 90, 45, 0, 45, 45), 4.7497),
-        "boron_epoxy": (4.21, 2.35, (0, 0, 45, 45, 45, 90, 0), 4.3461),
-        "s_glass_epoxy": (6.91, 3.85, (0, 90, 45, 0, 45, 90, 90), 2.7631)},
-    8: {"graphite_epoxy": (4.27, 2.69, (0, 90, 90, 0, 45, 90, 90), 5.4822),
-        "boron_epoxy": (3.31, 2.00, (0, 0, 90, 0, 45, 45, 45), 5.4098),
-        "s_glass_epoxy": (5.44, 3.32, (0, 45, 90, 90, 0, 45, 90), 4.1095)},
-    9: {"graphite_epoxy": (4.95, 2.09, (0, 45, 0, 45, 0, 45, 0), 3.2017),
-        "boron_epoxy": (4.84, 2.03, (0, 90, 0, 0, 45, 45, 90), 2.6298),
-        "s_glass_epoxy": (6.98, 3.16, (0, 0, 0, 45, 45, 90, 90), 1.3635)},
-    10: {"graphite_epoxy": (4.96, 2.15, (0, 45, 0, 0, 45, 0, 45), 5.9925),
-         "boron_epoxy": (4.66, 2.00, (0, 45, 45, 0, 45, 0, 90), 5.5064),
-         "s_glass_epoxy": (6.90, 3.01, (0, 45, 0, 45, 0, 0, 45), 4.2516)},
-}
+M0 = ROTOR.reference_scales()["mass_per_length"]                      # 6.46 kg/m, m/m0 = 1
+REFERENCE = ROTOR.reference_scales()["stiffness"]
+# Tables 7-10 from the study's data file: table -> ((EI_y, EI_z, GJ) / (m0 Omega^2 R^4), m/m0) and
+# table -> material -> (breadth in, height in, theta_1..theta_7 deg, non-structural mass kg/m).
+_TABLES = yaml.safe_load((Path(__file__).resolve().parents[2] / "studies" / "murugan_ganguli_2005"
+                          / "published_tables.yaml").read_text(encoding="utf-8"))["tables"]
+TABLE_TARGETS = {n: (tuple(t["target"][k] for k in ("EI_flap", "EI_lag", "GJ")), t["target"]["mass"])
+                 for n, t in _TABLES.items()}
+PUBLISHED = {n: {material: (d["width_in"], d["height_in"], tuple(d["theta"]), d["nonstructural_mass"])
+                 for material, d in t["materials"].items()} for n, t in _TABLES.items()}
 
 
 @pytest.mark.slow

@@ -18,9 +18,11 @@ Box masses follow from the geometry and Table 6 densities and must agree within 
 """
 
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from scipy.optimize import minimize
 
 from mdo_rotor.components.structures import laminate, sections
@@ -28,25 +30,15 @@ from mdo_rotor.specs import load
 
 INCH = 0.0254
 PLY = 0.005 * INCH
-REFERENCE = 6.46 * (198.12 / 4.94) ** 2 * 4.94**4          # m0 Omega^2 R^4, Table 1
-TARGETS = {7: (0.0108, 0.0268, 0.00615), 8: (0.0062, 0.0134, 0.0033),
-           9: (0.0081, 0.0335, 0.0046), 10: (0.0081, 0.0335, 0.0051)}
+REFERENCE = load("murugan2005_rotor").reference_scales()["stiffness"]      # m0 Omega^2 R^4, Table 1
+# Tables 7-10, from the study's data file: targets and material -> (breadth in, height in,
+# theta1..theta7 deg, box mass kg/m)
+TABLES = yaml.safe_load((Path(__file__).resolve().parents[3] / "studies" / "murugan_ganguli_2005"
+                         / "published_tables.yaml").read_text(encoding="utf-8"))["tables"]
+TARGETS = {n: tuple(table["target"][k] for k in ("EI_flap", "EI_lag", "GJ")) for n, table in TABLES.items()}
 BOUNDS = {"graphite_epoxy": ((4, 5), (2, 3)), "boron_epoxy": ((3, 5), (2, 3)), "s_glass_epoxy": ((5, 7), (3, 4))}
-# Table: material -> (breadth in, height in, theta1..theta7 deg, box mass kg/m)
-DESIGNS = {
-    7: {"graphite_epoxy": (4.71, 2.60, (0, 0, 90, 45, 0, 45, 45), 1.7103),
-        "boron_epoxy": (4.21, 2.35, (0, 0, 45, 45, 45, 90, 0), 2.1139),
-        "s_glass_epoxy": (6.91, 3.85, (0, 90, 45, 0, 45, 90, 90), 3.6969)},
-    8: {"graphite_epoxy": (4.27, 2.69, (0, 90, 90, 0, 45, 90, 90), 1.6232),
-        "boron_epoxy": (3.31, 2.00, (0, 0, 90, 0, 45, 45, 45), 1.6955),
-        "s_glass_epoxy": (5.44, 3.32, (0, 45, 90, 90, 0, 45, 90), 2.9959)},
-    9: {"graphite_epoxy": (4.95, 2.09, (0, 45, 0, 45, 0, 45, 0), 1.6433),
-        "boron_epoxy": (4.84, 2.03, (0, 90, 0, 0, 45, 45, 90), 2.2152),
-        "s_glass_epoxy": (6.98, 3.16, (0, 0, 0, 45, 45, 90, 90), 3.4815)},
-    10: {"graphite_epoxy": (4.96, 2.15, (0, 45, 0, 0, 45, 0, 45), 1.6607),
-         "boron_epoxy": (4.66, 2.00, (0, 45, 45, 0, 45, 0, 90), 2.1467),
-         "s_glass_epoxy": (6.90, 3.01, (0, 45, 0, 45, 0, 0, 45), 3.4016)},
-}
+DESIGNS = {n: {material: (d["width_in"], d["height_in"], tuple(d["theta"]), d["box_mass"])
+               for material, d in table["materials"].items()} for n, table in TABLES.items()}
 CASES = [(table, material) for table in DESIGNS for material in DESIGNS[table]]
 
 
