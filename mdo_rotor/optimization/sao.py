@@ -244,7 +244,7 @@ class SAODriver(Driver):
                      "analysis is then repeated")
         declare("composite_objective", default=None, allow_none=True, recordable=False, check_valid=_composite_or_none,
                 desc="the objective as compose(responses): the responses are approximated and composed exactly in "
-                     "the subproblem (the K-S envelope and the global criterion of multiobjective.py)")
+                     "the subproblem (the K-S envelope and the global criterion of optimization.multiobjective)")
         declare("record_analyses", types=bool, default=True,
                 desc="record every exact analysis, not only the cycle points")
         declare("disp", types=bool, default=False, desc="print one line per cycle")
