@@ -1,28 +1,6 @@
-"""Central composite designs (CCD) for second-order response surfaces (the designs themselves in
-``utils.experimental_designs``), and a case generator that runs them under OpenMDAO's
-``DOEDriver`` on any problem's design variables.
-
-A CCD in ``k`` factors (Box & Wilson, J. Royal Stat. Soc. B 13, 1951; Myers & Montgomery,
-Response Surface Methodology, Wiley 1995, ch. 7) is, in coded variables,
-
-- the ``F = 2^k`` corners of the cube ``[-1, 1]^k`` (or a resolution-V fraction of them),
-- ``2k`` axial points at distance ``alpha`` on every axis, ``(+-alpha, 0, ..., 0)``, ...,
-- ``n_c`` centre points ``(0, ..., 0)``,
-
-``N = F + 2k + n_c`` runs at five levels per factor ``(-alpha, -1, 0, 1, alpha)`` (three when
-``alpha = 1``). For ``k = 4`` and one centre point that is Murugan & Ganguli's 25-run design
-(J. Aircraft 42(4), 2005, "25 (2^4 + 2 x 4 + 1) CCD design points").
-
-Coded levels ``z`` map linearly to a physical range ``[lower, upper]``, ``x = c + h z`` with
-``c = (lower + upper)/2``:
-
-- ``bounds_at="factorial"``: ``h = (upper - lower)/2``, coded +-1 are the bounds and the axial
-  points lie outside them when ``alpha > 1``. This is the seed's mapping ("the factorial points
-  can be defined as percent changes in the baseline, and the axial points are calculated using a
-  linear transformation": +-1 is +-25 % of a stiffness, the axial points +-2 are +-50 %).
-- ``bounds_at="axial"``: ``h = (upper - lower)/(2 alpha)``, the axial points sit on the bounds and
-  the whole design stays inside them (what a hard range needs; an "inscribed" CCD).
-"""
+"""A case generator that runs central composite designs (``utils.experimental_designs``: the
+designs, their alpha rules and the coded-to-physical mappings) under OpenMDAO's ``DOEDriver`` on
+any problem's design variables, and a DOE driver that records failed cases with their status."""
 
 from __future__ import annotations
 
