@@ -7,19 +7,13 @@ Run from the repository root: ``.venv/bin/python tools/response_validation.py`` 
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import openmdao.api as om
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "models"))
-
-from test_trimmed_rotor_physics import CASES, articulated_rigid_rotor, classical  # noqa: E402
-from test_trimmed_rotor_physics import run as run_fixed  # noqa: E402
-
-from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup  # noqa: E402
-from mdo_rotor.specs import load  # noqa: E402
+from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
+from mdo_rotor.specs import load
+from mdo_rotor.utils.classical_rotor import CASES, articulated_rigid_rotor, classical
+from mdo_rotor.utils.classical_rotor import run_fixed_controls as run_fixed
 
 LOADS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 
