@@ -3,8 +3,6 @@ flapping blade against closed-form and published Floquet results, Floquet agains
 constant-coefficient eigenanalysis, seed 002's baseline lag damping, derivatives."""
 
 import dataclasses
-import sys
-from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
@@ -14,9 +12,7 @@ import scipy.integrate
 from mdo_rotor.components.dynamics import floquet
 from mdo_rotor.models.trimmed_rotor import TrimmedRotorGroup
 from mdo_rotor.specs import HubSpec, load
-
-sys.path.insert(0, str(Path(__file__).parents[2] / "models"))
-import test_trimmed_rotor_physics as classical  # noqa: E402  (the narrow-blade Lock-8 rotor)
+from mdo_rotor.utils import classical_rotor as classical  # the narrow-blade Lock-8 rotor
 
 GAMMA = classical.LOCK
 
@@ -43,7 +39,7 @@ def test_hover_flap_root(flapping_blade):
     """beta'' + (gamma/8) beta' + beta = 0 (the hover flap equation, Johnson, Helicopter Theory,
     1980, chapter 5): lambda = -gamma/16 +- i sqrt(1 - (gamma/16)^2), -0.5 +- 0.866i per rev,
     from the constant-coefficient eigenanalysis."""
-    classical.run(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, 0.0)
+    classical.run_fixed_controls(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, 0.0)
     assert flapping_blade.model.rotor.stability.time_invariant
     root = exponent(flapping_blade)
     assert root.real == pytest.approx(-GAMMA / 16, abs=0.006)
@@ -75,7 +71,7 @@ def test_forward_flight_flap_exponents(flapping_blade, mu):
     (Peters & Hohenemser 1971; Liouville: the real parts sum to the mean damping -gamma/8) and
     the frequency falls with mu as in the reverse-flow-free equation (0.857, 0.849, 0.840 per
     rev at mu = 0.2, 0.3, 0.4 for gamma = 8). Floquet transition matrix here."""
-    classical.run(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, mu)
+    classical.run_fixed_controls(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, mu)
     assert not flapping_blade.model.rotor.stability.time_invariant
     root, expected = exponent(flapping_blade), reverse_flow_free_exponent(mu)
     assert expected.real == pytest.approx(-GAMMA / 16, abs=1e-9)
@@ -87,7 +83,7 @@ def test_exponent_derivatives_against_closed_form(flapping_blade):
     """Total derivatives through the Floquet component (finite-difference partials) and the
     Newton-solved response: in hover d(sigma)/d(rho) = -gamma/(16 rho) and
     d(omega)/d(rho) = -(gamma/16)^2/(omega rho), with gamma proportional to rho."""
-    classical.run(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, 0.0)
+    classical.run_fixed_controls(flapping_blade, np.radians(6.0), 0.0, 0.0, 0.02, 0.0)
     totals = flapping_blade.compute_totals(["real_part_per_rev", "frequency_per_rev"], ["density"])
     omega = np.sqrt(1 - (GAMMA / 16) ** 2)
     assert totals["real_part_per_rev", "density"][0, 0] == pytest.approx(-GAMMA / 16 / classical.RHO, rel=0.02)
