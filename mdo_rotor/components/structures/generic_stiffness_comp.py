@@ -8,6 +8,7 @@ import numpy as np
 import openmdao.api as om
 
 from ...specs import IsotropicMaterial
+from ..dynamics.blade_modes_comp import PROPERTY_UNITS
 from .blade_properties_comp import ChordScaledSection, segment_overlap
 
 
@@ -56,10 +57,9 @@ class GenericStiffnessBladeComp(ChordScaledSection, om.ExplicitComponent):
                        desc="radius of gyration of the structural section at the root chord, k_r")
         self.add_input("nonstructural_mass", val=values.get("nonstructural_mass", np.zeros(segments)),
                        units="kg/m", desc="nonstructural mass per length of each segment")
-        units = {"mass_per_length": "kg/m", "polar_inertia_per_length": "kg*m**2/m", "cg_offset": "m",
-                 "tension_center_offset": "m"}
         for name in self.ELEMENT_OUTPUTS:
-            self.add_output(name, val=np.zeros(n), units=units.get(name, "N*m**2"), desc=f"{name} of every element")
+            units, desc = PROPERTY_UNITS[name]
+            self.add_output(name, val=np.zeros(n), units=units, desc=f"{desc} of every element")
         self.add_output("structural_area", val=np.zeros(n), units="m**2", desc="structural area of every element")
         rows = np.arange(n)
         diagonal = {"rows": rows, "cols": rows}

@@ -9,6 +9,7 @@ import openmdao.api as om
 
 from ...specs import IsotropicMaterial, TwoCellBoxSection
 from ...utils import stationwise
+from ..dynamics.blade_modes_comp import PROPERTY_UNITS
 from .blade_properties_comp import ChordScaledSection, segment_overlap
 from .two_cell_box_comp import CORNER_OUTPUTS, NUM_CORNERS, TwoCellBoxComp
 
@@ -43,8 +44,6 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
                "shear_center_x_over_c": (None, "shear centre aft of the leading edge over chord"),
                "cg_offset_over_c": (None, "centre of gravity forward of the shear centre over chord (x_e)"),
                "aerodynamic_center_offset": ("m", "quarter chord forward of the shear centre")}
-    UNITS: ClassVar[dict] = {"EI_flap": "N*m**2", "EI_lag": "N*m**2", "GJ": "N*m**2", "mass_per_length": "kg/m",
-             "polar_inertia_per_length": "kg*m**2/m", "cg_offset": "m", "tension_center_offset": "m"}
 
     def initialize(self):
         self.declare_chord_options(self.options)
@@ -90,7 +89,7 @@ class TwoCellBladeComp(ChordScaledSection, om.ExplicitComponent):
                            units="kg/m", desc="nonstructural masses per length, per segment and mass station")
             self.kernel_inputs["nonstructural_mass"] = masses
         for name, meta in self.OUTPUTS.items():
-            units, desc = meta or (self.UNITS[name], f"{name} of every element")
+            units, desc = meta or (PROPERTY_UNITS[name][0], f"{PROPERTY_UNITS[name][1]} of every element")
             self.add_output(name, val=np.zeros(n), units=units, desc=desc)
         for name, (units, desc) in CORNER_OUTPUTS.items():
             self.add_output(name, val=np.zeros((n, NUM_CORNERS)), units=units, desc=desc)
