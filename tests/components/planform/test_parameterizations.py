@@ -241,3 +241,15 @@ def test_trimmed_bemt_with_a_parameterized_planform_starts_from_its_planform():
         iterations = problem.model.rotor.nonlinear_solver._iter_count
     assert collectives[1] == pytest.approx(collectives[0], rel=1e-8)
     assert iterations <= 3
+
+
+def test_every_parameterization_is_a_distribution_with_a_kernel_and_a_fit():
+    """The _DistributionComp base declares the interface (kernel, fit); each parameterization of
+    the table in docs/theory/blade_design.md implements both, and the base alone does not."""
+    from mdo_rotor.components.planform.parameterization_comps import PARAMETERIZATIONS, _DistributionComp
+
+    for cls in PARAMETERIZATIONS:
+        assert issubclass(cls, _DistributionComp)
+        assert cls.kernel is not _DistributionComp.kernel and cls.fit is not _DistributionComp.fit
+    with pytest.raises(NotImplementedError):
+        _DistributionComp().kernel(X, {})

@@ -287,3 +287,18 @@ def test_generic_stiffness_blade_in_the_trimmed_rotor_gives_study_a_reference_we
     assert problem.get_val("root_centrifugal_stress", units="lbf/ft**2")[0] == pytest.approx(2.0e7, rel=0.02)
     data = problem.check_totals(method="fd", form="central", step=1e-5, step_calc="rel_avg", out_stream=None)
     assert_check_totals(data, atol=1e-6, rtol=2e-4)
+
+
+def test_element_chord_interpolates_the_station_chord():
+    """ElementChordComp: the chord at the element midpoints from the chord at the aerodynamic
+    stations, exact for Eq. 7's linear taper (extrapolated inboard of the first station), with its
+    constant partials."""
+    from mdo_rotor.components.structures.blade_properties_comp import ElementChordComp
+
+    rotor = load("chattopadhyay_gbh_study_a_rotor")
+    stations = np.linspace(0.2, 0.95, 5)
+    c_r = float(rotor.chord(0.0))
+    problem = check_partials(ElementChordComp(rotor=rotor, num_elements=6, chord_stations=stations),
+                             {"chord": c_r * (1 - 0.4 * stations)})
+    x = element_midpoints(rotor, 6) / rotor.radius
+    assert problem.get_val("element_chord") == pytest.approx(c_r * (1 - 0.4 * x), rel=1e-12)
