@@ -29,7 +29,8 @@ from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from .optimization.ego import EGODriver, expected_improvement
 from .optimization.grg import GRGDriver
-from .optimization.laminate_ga import LaminateGADriver, laminate_design_problem, run_laminate_design
+from .optimization.laminate_ga import LaminateGADriver, laminate_design_problem, run_laminate_design, wall_layup
+from .optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
 from .optimization.multiobjective import (
     Constraint,
     Objective,
@@ -56,20 +57,29 @@ from .specs import (
     load,
     load_with_info,
 )
-from .study_output import StudyOutput, json_ready, study_output
+from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
+from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
+from .study.design_space import CodedDesignSpace, percent_change
+from .study.output import StudyOutput, Timings, json_ready, study_output
+from .study.published import read_published
+from .study.registry import Study, available_studies, find_study
+from .study.surrogate_search import SurrogateSearch, optimize_on_surrogates, start_points
 
 __all__ = [
-    "AnalyticAirfoil", "AtmosphereState", "BladeMassComp", "BladeModesComp", "BladeProperties", "BladePropertiesComp",
-    "BoxBeamComp", "BoxBeamSection", "CaseStatusDOEDriver", "GenericStiffnessBladeComp", "LiftingLineSweepComp",
-    "PiecewiseLinearComp", "PolynomialDistributionComp", "PowerTwistComp", "TaperedChordComp", "TwoCellBladeComp",
-    "UniformBladeComp",
-    "central_composite_design", "CentralCompositeGenerator", "Constraint", "DefinitionError", "EGODriver",
-    "expected_improvement", "fit_recorded_cases", "fit_response_surface", "FlightCondition", "FloquetStabilityComp",
+    "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",
+    "AnalyticAirfoil", "AtmosphereState", "available_studies", "BladeMassComp", "BladeModesComp", "BladeProperties",
+    "BladePropertiesComp", "BoxBeamComp", "BoxBeamSection", "CaseStatusDOEDriver", "central_composite_design",
+    "CentralCompositeGenerator", "CodedDesignSpace", "Comparison", "comparison_table", "Constraint",
+    "DefinitionError", "EGODriver", "expected_improvement", "failure_message", "find_study", "fit_recorded_cases",
+    "fit_response_surface", "FlightCondition", "FloquetStabilityComp", "GenericStiffnessBladeComp",
     "global_criterion", "GRGDriver", "HubLoadIndexComp", "isa", "IsotropicMaterial", "json_ready", "ks_envelope",
-    "laminate_design_problem", "LaminateGADriver", "load", "load_with_info", "min_sum_beta", "Objective",
-    "OrthotropicMaterial", "QuadraticResponseSurface", "ResponseSurfaceComp", "RotorPerformanceGroup", "RotorSpec",
-    "run_global_criterion", "run_ks_cycles", "run_laminate_design", "SAODriver", "SMTSurrogate",
-    "SpanwiseDistribution", "StrainANN", "StrainANNComp", "study_output", "StudyOutput", "TabulatedAirfoil",
-    "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup", "TwoCellBoxSection", "validate_strain_ann",
-    "VehicleSpec",
+    "laminate_design_problem", "LaminateGADriver", "LiftingLineSweepComp", "load", "load_with_info", "markdown_table",
+    "min_sum_beta", "number", "Objective", "optimize_on_surrogates", "OrthotropicMaterial", "percent_change",
+    "PiecewiseLinearComp", "PolynomialDistributionComp", "PowerTwistComp", "printed_agreement",
+    "QuadraticResponseSurface", "read_published", "read_recorded_cases", "ResponseSurfaceComp",
+    "RotorPerformanceGroup", "RotorSpec", "run_analysis", "run_global_criterion", "run_ks_cycles",
+    "run_laminate_design", "run_recorded_doe", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "start_points",
+    "StrainANN", "StrainANNComp", "Study", "study_output", "StudyOutput", "surface_summary", "SurrogateSearch",
+    "TabulatedAirfoil", "TaperedChordComp", "Timings", "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup",
+    "TwoCellBladeComp", "TwoCellBoxSection", "UniformBladeComp", "validate_strain_ann", "VehicleSpec", "wall_layup",
 ]

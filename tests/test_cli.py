@@ -387,9 +387,10 @@ def test_study_list_names_the_studies(capsys):
 
 
 def test_study_run_calls_the_script_with_quick_and_out(tmp_path, demo_study, capsys):
-    """A study folder's run.py gets --quick and --out; its aliases are read without importing it."""
+    """A study registered by another distribution is listed with its README title and aliases,
+    and its run.main gets --quick and --out."""
     demo_study(
-        'ALIASES = ("demo",)\n'
+        'ALIASES = ("demo",)\n',
         "import pathlib, sys\n"
         "def main(argv):\n"
         "    out = pathlib.Path(argv[argv.index('--out') + 1])\n"
@@ -405,3 +406,13 @@ def test_unknown_study_is_bad_input(capsys):
     assert main(["study", "run", "no_such_study"]) == 2
     error = capsys.readouterr().err
     assert "no_such_study" in error and "schank2008_optimal_trim" in error
+
+
+def test_a_study_that_cannot_be_imported_is_listed_with_its_error(demo_study, capsys):
+    """A broken third-party study does not break the listing, and running it names the cause."""
+    demo_study("raise ImportError('needs the package foo')\n", "def main(argv):\n    pass\n")
+    assert main(["study", "list"]) == 0
+    out = capsys.readouterr().out
+    assert "murugan_ganguli_2005" in out and "demo_study" in out and "needs the package foo" in out
+    assert main(["study", "run", "demo_study"]) == 2
+    assert "cannot be imported" in capsys.readouterr().err

@@ -7,7 +7,7 @@ import pytest
 
 from mdo_rotor.api import study_output
 from mdo_rotor.cli import main
-from mdo_rotor.study_output import OutputFolderError, check_output_folder
+from mdo_rotor.study.output import OutputFolderError, check_output_folder
 
 
 def test_a_complete_run_writes_its_results_last_with_status(tmp_path):
@@ -45,7 +45,7 @@ def test_unusable_output_folders(tmp_path):
 
 
 def test_study_run_refuses_a_file_or_an_unwritable_folder_before_any_work(demo_study, tmp_path, capsys):
-    folder = demo_study("import pathlib\n"
+    folder = demo_study("", "import pathlib\n"
                         "STARTED = pathlib.Path(__file__).with_name('started')\n"
                         "def main(argv):\n"
                         "    STARTED.write_text('yes')\n")

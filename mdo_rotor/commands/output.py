@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from ..study_output import json_ready
+from ..study.output import json_ready
 
 
 def print_json(report: dict) -> None:

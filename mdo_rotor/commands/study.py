@@ -1,67 +1,19 @@
-"""``mdo-rotor study list | run NAME [--quick] [--out DIR]``: the published studies.
+"""``mdo-rotor study list | run NAME [--quick] [--out DIR]``: the registered studies.
 
-A study is a folder ``studies/<name>/`` of the source checkout holding ``run.py`` (with a
-``main(argv)`` that takes ``--quick`` and ``--out``) and ``README.md`` (whose title describes
-it). ``run.py`` may declare other names for it as ``ALIASES = ("...",)`` and its output folder
-as ``DEFAULT_OUT``.
+The studies are found by their entry points (:mod:`mdo_rotor.study.registry`): mdo_rotor's own
+in the installed ``studies`` package, and any other distribution's that registers one.
 """
 
 from __future__ import annotations
 
-import ast
-import importlib.util
 import json
-from dataclasses import dataclass
 from pathlib import Path
 
-from ..specs import DefinitionError
-from ..study_output import OutputFolderError, check_output_folder
+from ..study.output import OutputFolderError, check_output_folder
+from ..study.registry import available_studies, broken_studies, find_study
 from .options import flag_error
 
-STUDIES_FOLDER = Path(__file__).resolve().parents[2] / "studies"
-
-
-@dataclass(frozen=True)
-class Study:
-    name: str
-    folder: Path
-    description: str
-    aliases: tuple[str, ...] = ()
-
-
-def available_studies(folder: Path | None = None) -> dict[str, Study]:
-    """Every study in ``folder`` (default: the checkout's ``studies/``) by name; empty when the
-    package is installed without its source checkout."""
-    folder = STUDIES_FOLDER if folder is None else folder
-    studies = {}
-    if not folder.is_dir():
-        return studies
-    for path in sorted(folder.iterdir()):
-        script = path / "run.py"
-        if not script.is_file():
-            continue
-        readme = path / "README.md"
-        title = readme.read_text().splitlines()[0].lstrip("# ").strip() if readme.is_file() else ""
-        studies[path.name] = Study(path.name, path, title, _declared_aliases(script))
-    return studies
-
-
-def _declared_aliases(script: Path) -> tuple[str, ...]:
-    """The ``ALIASES`` tuple of a study script, read without importing it."""
-    for node in ast.parse(script.read_text()).body:
-        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "ALIASES" for t in node.targets):
-            return tuple(ast.literal_eval(node.value))
-    return ()
-
-
-def find_study(name: str, folder: Path | None = None) -> Study:
-    studies = available_studies(folder)
-    for study in studies.values():
-        if name == study.name or name in study.aliases:
-            return study
-    known = ", ".join(studies) if studies else ("none: the studies/ folder of the source checkout was not found "
-                                                 "(install with pip install -e from a checkout)")
-    raise DefinitionError(name, "study", f"no study of that name; available: {known}")
+__all__ = ["available_studies", "find_study", "register"]
 
 
 def register(verbs) -> None:
@@ -87,19 +39,18 @@ def run_list(args) -> int:
     for name, study in studies.items():
         aliases = f" (also: {', '.join(study.aliases)})" if study.aliases else ""
         print(f"{name:<34} {study.description}{aliases}")
+    for name, error in broken_studies.items():
+        print(f"{name:<34} (cannot be imported: {error})")
     return 0
 
 
 def run_study(args) -> int:
     study = find_study(args.name)
-    spec = importlib.util.spec_from_file_location(f"mdo_rotor_study_{study.name}", study.folder / "run.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    out = args.out if args.out is not None else Path(getattr(module, "DEFAULT_OUT", f"{study.name}_out"))
+    out = args.out if args.out is not None else study.output_folder
     try:
         check_output_folder(out)        # before any work: a file, or a folder that cannot be written
     except OutputFolderError as problem:
         raise flag_error("--out", str(problem)) from None
-    module.main((["--quick"] if args.quick else []) + ["--out", str(out)])
+    study.main((["--quick"] if args.quick else []) + ["--out", str(out)])
     print(f"results written to {out}/")
     return 0

@@ -21,8 +21,9 @@ not given in the paper: the full search uses 16 runs of 10 generations (the GA c
 few generations at these settings, so restarts pay more than generations; about 1 run in 6 finds
 the published class for the Table 7 S-glass/epoxy target), the quick one 3 runs of 6 generations.
 
-Dimensional values: stiffness = nondimensional x ``m0 Omega^2 R^4`` with ``Omega R = 198.12 m/s``,
-``R = 4.94 m``, ``m0 = 6.46 kg/m`` (Table 1), i.e. 6.1879e6 N*m**2; mass = ``m m0``.
+Dimensional values: stiffness = nondimensional x ``m0 Omega^2 R^4`` and mass = ``m m0``, the
+reference quantities of the ``murugan2005_rotor`` file (Table 1: 6.1879e6 N*m**2 and 6.46 kg/m).
+The published designs (Tables 7-10) are in ``published_tables.yaml``.
 
 Every public function returns plain dicts, lists, floats and strings (JSON-serialisable).
 """
@@ -30,22 +31,16 @@ Every public function returns plain dicts, lists, floats and strings (JSON-seria
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 
 import numpy as np
-import yaml
 
-from mdo_rotor.api import load
-from mdo_rotor.optimization.laminate_ga import (
-    SEED002_DIMENSION_BOUNDS,
-    SEED002_PLIES_PER_WALL,
-    SEED002_PLY_THICKNESS,
-    laminate_design_problem,
-    run_laminate_design,
-    wall_layup,
-)
+from mdo_rotor.api import laminate_design_problem, load, run_laminate_design, wall_layup
+
+from .paper import BOX_BEAM_TABLES as PUBLISHED_TABLES
+from .paper import PUBLISHED
 
 INCH = 0.0254                                   # m
+PROBLEM = PUBLISHED["box_beam_problem"]         # Eq. 25's walls and the breadth and height bounds
 # Table 1's nondimensionalization, from the rotor file (R = 4.94 m, Omega R = 198.12 m/s, m0 = 6.46 kg/m)
 _SCALES = load("murugan2005_rotor").reference_scales()
 M0 = _SCALES["mass_per_length"]                 # kg/m, reference mass per length
@@ -61,12 +56,6 @@ PLY_KINDS = (0.0, 45.0, 90.0)                   # group kinds of Eq. (25): 0/0, 
 GA_SETTINGS = {"pop_size": 20, "Pc": 0.5, "Pm": 0.01}                    # the paper's
 FULL_SEARCH = {"num_runs": 16, "max_gen": 10, "bits": 8, "refine": True}  # assumed (not in the paper)
 QUICK_SEARCH = {"num_runs": 3, "max_gen": 6, "bits": 8, "refine": True}
-
-# Seed 002, Tables 7-10 (breadth and height in inches, theta_1..theta_7 in deg as printed, a 45 being a
-# +-45 pair; masses in kg/m), typed once in the data file beside this study. Targets: Table 1
-# (baseline), Table 2 (vibration optimum), the text's unconstrained stability optimum, and Table 5's
-# c = 5 % row ("designed for 6.5 % increase in damping").
-PUBLISHED_TABLES = yaml.safe_load((Path(__file__).with_name("published_tables.yaml")).read_text(encoding="utf-8"))["tables"]
 
 
 def published_group_counts(table: int, material: str) -> dict:
@@ -126,6 +115,14 @@ def dimensional_targets(targets) -> dict:
     values = {name: targets[name] * STIFFNESS_REFERENCE for name in STIFFNESS_NAMES}
     values["mass_per_length"] = targets["mass"] * M0
     return values
+
+
+def _box_problem(material: str) -> dict:
+    """The wall and dimension settings of the paper's lower level for ``material`` (SI)."""
+    width, height = PROBLEM["dimension_bounds_in"][material]
+    return {"plies_per_wall": PROBLEM["plies_per_wall"], "ply_thickness": PROBLEM["ply_thickness_in"] * INCH,
+            "width_bounds": tuple(value * INCH for value in width),
+            "height_bounds": tuple(value * INCH for value in height)}
 
 
 def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
@@ -198,9 +195,9 @@ def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 
         raise ValueError(f"seed: expected a non-negative integer, got {seed!r}")
     settings = _search_settings(quick, search)
     dimensional = dimensional_targets(targets)
-    design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material,
-                                 plies_per_wall=SEED002_PLIES_PER_WALL, ply_thickness=SEED002_PLY_THICKNESS,
-                                 seed=int(seed), target_mass_per_length=dimensional["mass_per_length"], **settings)
+    design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material, seed=int(seed),
+                                 target_mass_per_length=dimensional["mass_per_length"], **_box_problem(material),
+                                 **settings)
     result = _box_result(targets, design.group_angles, design.width, design.height, design.stiffness,
                          design.objective, design.box_mass_per_length)
     result.update({
@@ -231,7 +228,7 @@ def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: in
     _search_settings(quick, search)                   # report bad settings before any run
     return {"targets": targets, "targets_dimensional": dimensional_targets(targets), "quick": bool(quick),
             "seed": int(seed), "stiffness_reference": STIFFNESS_REFERENCE, "m0": M0,
-            "dimension_bounds_in": {m: [list(b) for b in SEED002_DIMENSION_BOUNDS[m]] for m in materials},
+            "dimension_bounds_in": {m: PROBLEM["dimension_bounds_in"][m] for m in materials},
             "materials": {m: design_box_beam(targets, m, quick=quick, seed=seed, search=search) for m in materials}}
 
 
@@ -246,7 +243,7 @@ def evaluate_box_beam(targets, material: str, width: float, height: float, theta
         raise ValueError(f"theta: expected theta_1..theta_7 (deg) with theta_1 = 0 (Eq. 25), got {theta!r}")
     dimensional = dimensional_targets(targets)
     problem = laminate_design_problem([dimensional[name] for name in STIFFNESS_NAMES], material,
-                                      initial_group_angles=theta[1:])
+                                      initial_group_angles=theta[1:], **_box_problem(material))
     problem.setup()
     problem.set_val("width", [width], units="m")
     problem.set_val("height", [height], units="m")

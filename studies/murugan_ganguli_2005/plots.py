@@ -13,7 +13,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import openmdao.api as om  # noqa: E402
 
-import upper_level  # noqa: E402
+from . import upper_level  # noqa: E402
+from .paper import PUBLISHED  # noqa: E402
 
 LABELS = ("x1 (EI_flap)", "x2 (EI_lag)", "x3 (GJ)", "x4 (mass)")
 
@@ -68,12 +69,17 @@ def table_3_frequencies(modes) -> list:
     return values
 
 
+def paper_frequencies(design: str) -> list:
+    """Table 3's frequencies (per rev) at the paper's ``"baseline"`` or ``"vibration_optimum"``."""
+    return [mode["per_rev"] for mode in PUBLISHED["frequencies"][design]]
+
+
 def frequency_bars(upper: dict, path: Path) -> None:
     """Table 3's modes at the baseline and the vibration optimum: ours beside the paper's."""
     series = {"ours, baseline": table_3_frequencies(upper["frequencies"]["baseline"]),
               "ours, vibration optimum": table_3_frequencies(upper["frequencies"]["vibration_optimum"]),
-              "paper, baseline": [value for _, value, _ in upper_level.PAPER_FREQUENCIES["baseline"]],
-              "paper, optimum": [value for _, value, _ in upper_level.PAPER_FREQUENCIES["vibration"]]}
+              "paper, baseline": paper_frequencies("baseline"),
+              "paper, optimum": paper_frequencies("vibration_optimum")}
     figure, axis = plt.subplots(figsize=(8, 4))
     width, x = 0.2, np.arange(len(TABLE_3_MODES))
     for k, (label, values) in enumerate(series.items()):

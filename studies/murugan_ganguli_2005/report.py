@@ -3,16 +3,13 @@ difference, reason), built from the study's results dictionary (``run.py``)."""
 
 from __future__ import annotations
 
-import formulation_check
-import lower_level
-import plots
-import upper_level
+from mdo_rotor.api import Comparison, comparison_table, markdown_table
+from mdo_rotor.api import number as _f
 
-PAPER_VIBRATION_REDUCTION = 15.0            # percent, text and Table 4 mean
-PAPER_HUB_LOAD_CHANGES = {"Fz": -23.0, "Mx": -23.0, "My": -26.0, "Mz": -50.0}     # Figs. 2-3
-TABLE_4 = {"EI_flap_nd": (-15.89, -10.5), "EI_lag_nd": (-14.50, -15.3), "GJ_nd": (-15.7, -14.8),
-           "mass_nd": (-18.09, -13.8)}                                            # +3 %, -3 %
-BASELINE_LAG_DAMPING = 0.61                 # percent, intercept of Eq. 18
+from . import plots
+from .paper import BASELINE, BOX_BEAM_TABLES, DESIGN_VARIABLES, PUBLISHED, TABLE_5, printed_design
+
+PAPER_VIBRATION_REDUCTION = -PUBLISHED["optima"]["vibration"]["change_percent"]["J_v"]     # percent
 
 REASONS = {
     "wake": "no wake or BVI model (linear inflow): our 4/rev airloads come from the blade's modal response to "
@@ -26,10 +23,6 @@ REASONS = {
 }
 
 
-def _f(value, digits=2) -> str:
-    return "-" if value is None else f"{value:.{digits}f}"
-
-
 def _sentence(text: str) -> str:
     return text[0].upper() + text[1:] + "."
 
@@ -39,7 +32,7 @@ def _rising(values) -> bool:
 
 
 def _design_row(design: dict) -> str:
-    return ", ".join(f"{design[name]:.4g}" for name in upper_level.DESIGN_VARIABLES)
+    return ", ".join(f"{design[name]:.4g}" for name in DESIGN_VARIABLES)
 
 
 def header(results: dict) -> list:
@@ -57,122 +50,119 @@ def summary_table(results: dict) -> list:
     vibration, stability = results["vibration"], results["stability"]
     constrained = stability["constrained"]
     unconstrained_change = next(c for c in upper["stability_optima"] if c.get("c") is None)["design_change_percent"]
+    paper_at_table_2 = upper["paper_optima"]["vibration"]["change_percent"]["J_v"]
     rows = [
-        ("baseline first-lag damping (%)", _f(stability["baseline_lag_damping_percent"]), _f(BASELINE_LAG_DAMPING),
-         "close; " + REASONS["damping"]),
-        ("vibration: J_v reduction at the optimum (%)", _f(vibration["reduction_percent"], 1),
-         _f(PAPER_VIBRATION_REDUCTION, 1), REASONS["wake"]),
-        ("vibration: our analysis at the paper's Table 2 design, J_v change (%)",
-         _f(upper["paper_optima"]["vibration"]["change_percent"]["J_v"], 0), "-15", REASONS["wake"]),
-        ("stability, unconstrained: damping increase (%)",
-         _f(stability["unconstrained"]["damping_increase_percent"], 1), "125",
-         "a different optimum: ours changes EI_flap, EI_lag, GJ, mass by "
-         + ", ".join(f"{v:+.0f}" for v in unconstrained_change.values()) + " % (paper -25, +25, -25, -25 %)"),
-        ("stability, c = 5 % / 25 %: damping increase (%)",
-         f"{_f(constrained[0]['damping_increase_percent'], 1)} / {_f(constrained[-1]['damping_increase_percent'], 1)}",
-         "6.56 / 19.67", "same trend: rises with c" if _rising([c["damping_increase_percent"] for c in constrained])
-         else "not the paper's trend: does not rise steadily with c"),
+        Comparison("baseline first-lag damping (%)", stability["baseline_lag_damping_percent"],
+                   PUBLISHED["baseline_lag_damping_percent"], "close; " + REASONS["damping"]),
+        Comparison("vibration: J_v reduction at the optimum (%)", vibration["reduction_percent"],
+                   PAPER_VIBRATION_REDUCTION, REASONS["wake"], digits=1),
+        Comparison("vibration: our analysis at the paper's Table 2 design, J_v change (%)", paper_at_table_2,
+                   -PAPER_VIBRATION_REDUCTION, REASONS["wake"], digits=0),
+        Comparison("stability, unconstrained: damping increase (%)",
+                   stability["unconstrained"]["damping_increase_percent"],
+                   PUBLISHED["optima"]["stability_unconstrained"]["change_percent"]["lag_damping_percent"],
+                   "a different optimum: ours changes EI_flap, EI_lag, GJ, mass by "
+                   + ", ".join(f"{v:+.0f}" for v in unconstrained_change.values()) + " % (paper -25, +25, -25, -25 %)",
+                   digits=1),
+        Comparison("stability, c = 5 % / 25 %: damping increase (%)",
+                   f"{_f(constrained[0]['damping_increase_percent'], 1)} / "
+                   f"{_f(constrained[-1]['damping_increase_percent'], 1)}",
+                   f"{TABLE_5[0.05]['change_percent']['lag_damping_percent']} / "
+                   f"{TABLE_5[0.25]['change_percent']['lag_damping_percent']}",
+                   "same trend: rises with c" if _rising([c["damping_increase_percent"] for c in constrained])
+                   else "not the paper's trend: does not rise steadily with c"),
     ]
-    lines = ["## Summary", "", "| quantity | ours | paper | reason for the difference |", "|---|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
-    return lines + [""]
+    return ["## Summary", "", *comparison_table(rows), ""]
 
 
 def surface_statistics(results: dict) -> list:
-    lines = ["## Response surfaces (Eq. 5), fitted on the 25-run CCDs", "",
-             "| space | response | R^2 | adjusted R^2 | leave-one-out RMS (% of baseline) |", "|---|---|---|---|---|"]
-    for space in ("vibration", "stability"):
-        for name, entry in results["upper_level"][f"{space}_surfaces"]["surfaces"].items():
-            lines.append(f"| {space} | {name} | {entry['r_squared']:.3f} | {entry['adjusted_r_squared']:.3f} | "
-                         f"{_f(entry['loo_rms_error_percent'], 1)} |")
+    rows = [(space, name, f"{entry['r_squared']:.3f}", f"{entry['adjusted_r_squared']:.3f}",
+             _f(entry["loo_rms_error_percent"], 1))
+            for space in ("vibration", "stability")
+            for name, entry in results["upper_level"][f"{space}_surfaces"]["surfaces"].items()]
     values = [case["responses"]["J_v"] for case in results["upper_level"]["vibration_doe"]["cases"] if case["success"]]
-    lines += ["", "The paper gives no fit statistics. The centre run has unit leverage with alpha = 2 (it cannot be "
-              "left out); " + REASONS["surface"].format(spread=max(values) / min(values)) + ".", ""]
-    return lines
+    return ["## Response surfaces (Eq. 5), fitted on the 25-run CCDs", "",
+            *markdown_table(("space", "response", "R^2", "adjusted R^2", "leave-one-out RMS (% of baseline)"), rows),
+            "", "The paper gives no fit statistics. The centre run has unit leverage with alpha = 2 (it cannot be "
+            "left out); " + REASONS["surface"].format(spread=max(values) / min(values)) + ".", ""]
 
 
 def vibration_tables(results: dict) -> list:
     upper = results["upper_level"]
     optimum = upper["vibration_optimum"]
-    paper = upper_level.PAPER_OPTIMA["vibration"]["design"]
+    paper = printed_design("vibration")
+    rows = [(name, f"{base:.4g}", f"{optimum['design'][name]:.4g}", f"{optimum['design_change_percent'][name]:+.1f}",
+             f"{paper[k]:.4g}", f"{100 * (paper[k] / base - 1):+.1f}")
+            for k, (name, base) in enumerate(zip(DESIGN_VARIABLES, BASELINE))]
     lines = ["## Vibration (Table 2, Eqs. 10-11)", "",
-             "| variable | baseline | our optimum | change (%) | paper's optimum | change (%) |", "|---|---|---|---|---|---|"]
-    for k, name in enumerate(upper_level.DESIGN_VARIABLES):
-        base = upper_level.BASELINE[k]
-        lines.append(f"| {name} | {base:.4g} | {optimum['design'][name]:.4g} | "
-                     f"{optimum['design_change_percent'][name]:+.1f} | {paper[k]:.4g} | {100 * (paper[k] / base - 1):+.1f} |")
+             *markdown_table(("variable", "baseline", "our optimum", "change (%)", "paper's optimum", "change (%)"),
+                             rows)]
     verified = optimum["verified"]["change_percent"]
-    lines += ["", f"J_v at our optimum: {verified['J_v']:+.1f} % (surface predicted "
-              f"{optimum['rs_J_v_change_percent']:+.1f} %), J_d1 {verified['J_d1']:+.1f} %, J_d2 {verified['J_d2']:+.1f} % "
-              f"(paper: J_v about -15 %, constraints J_d1, J_d2 <= baseline).", "",
-              "4/rev hub loads (nondimensional) at the baseline and our optimum, beside the paper's changes (Figs. 2-3):",
-              "", "| load | baseline | our optimum | change (%) | paper's change (%) |", "|---|---|---|---|---|"]
     base_loads, opt_loads = upper["baseline"]["hub_loads_4rev"], optimum["verified"]["hub_loads_4rev"]
-    for name, value in base_loads.items():
-        lines.append(f"| {name} | {value:.3e} | {opt_loads[name]:.3e} | {100 * (opt_loads[name] / value - 1):+.1f} | "
-                     f"{_f(PAPER_HUB_LOAD_CHANGES.get(name), 0)} |")
-    robustness = upper["robustness"]
-    lines += ["", "Table 4 (each variable +-3 % about the optimum; J_v change from the baseline, %):", "",
-              "| variable | ours +3 % | paper +3 % | ours -3 % | paper -3 % |", "|---|---|---|---|---|"]
-    for row in robustness["rows"]:
-        plus, minus = TABLE_4[row["variable"]]
-        lines.append(f"| {row['variable']} | {row['plus']['J_v_change_percent']:+.1f} | {plus:+.1f} | "
-                     f"{row['minus']['J_v_change_percent']:+.1f} | {minus:+.1f} |")
-    lines += ["", f"Mean: ours {robustness['mean_change_percent']:+.1f} %, paper -14.8 %: both designs are robust "
-              "(small spread about the optimum).", ""]
-    return lines
+    rows = [(name, f"{value:.3e}", f"{opt_loads[name]:.3e}", f"{100 * (opt_loads[name] / value - 1):+.1f}",
+             _f(PUBLISHED["hub_load_changes_percent"].get(name), 0)) for name, value in base_loads.items()]
+    lines += ["", f"J_v at our optimum: {verified['J_v']:+.1f} % (surface predicted "
+              f"{optimum['rs_J_v_change_percent']:+.1f} %), J_d1 {verified['J_d1']:+.1f} %, "
+              f"J_d2 {verified['J_d2']:+.1f} % (paper: J_v about -15 %, constraints J_d1, J_d2 <= baseline).", "",
+              "4/rev hub loads (nondimensional) at the baseline and our optimum, beside the paper's changes "
+              "(Figs. 2-3):",
+              "", *markdown_table(("load", "baseline", "our optimum", "change (%)", "paper's change (%)"), rows)]
+    robustness, table_4 = upper["robustness"], PUBLISHED["robustness"]
+    rows = [(row["variable"], f"{row['plus']['J_v_change_percent']:+.1f}", f"{plus:+.1f}",
+             f"{row['minus']['J_v_change_percent']:+.1f}", f"{minus:+.1f}")
+            for row in robustness["rows"] for plus, minus in [table_4["rows"][row["variable"]]]]
+    return lines + ["", "Table 4 (each variable +-3 % about the optimum; J_v change from the baseline, %):", "",
+                    *markdown_table(("variable", "ours +3 %", "paper +3 %", "ours -3 %", "paper -3 %"), rows),
+                    "", f"Mean: ours {robustness['mean_change_percent']:+.1f} %, paper {table_4['mean']:+.1f} %: both "
+                    "designs are robust (small spread about the optimum).", ""]
 
 
 def frequency_table(results: dict) -> list:
     upper = results["upper_level"]
     ours = {key: plots.table_3_frequencies(upper["frequencies"][key]) for key in ("baseline", "vibration_optimum")}
     at_paper = plots.table_3_frequencies(upper["paper_optima"]["vibration"]["modes"])
-    paper_base = [value for _, value, _ in upper_level.PAPER_FREQUENCIES["baseline"]]
-    paper_opt = [value for _, value, _ in upper_level.PAPER_FREQUENCIES["vibration"]]
-    lines = ["## Frequencies (Table 3, per rev)", "",
-             "| mode | baseline, ours | baseline, paper | paper's optimum design, ours | paper's optimum, paper | "
-             "our optimum design |", "|---|---|---|---|---|---|"]
-    for k, (kind, rank) in enumerate(plots.TABLE_3_MODES):
-        lines.append(f"| {kind} {rank + 1} | {ours['baseline'][k]:.3f} | {paper_base[k]:.3f} | {at_paper[k]:.3f} | "
-                     f"{paper_opt[k]:.3f} | {ours['vibration_optimum'][k]:.3f} |")
-    lines += ["", "The structural model reproduces Table 3 at both of the paper's designs (uniform blade, 0.02R root "
-              "offset, k_m/R = 0.0283 fitted to the baseline torsion). Our vibration optimum is a different design, "
-              "so its frequencies move differently.", ""]
-    return lines
+    paper_base, paper_opt = plots.paper_frequencies("baseline"), plots.paper_frequencies("vibration_optimum")
+    rows = [(f"{kind} {rank + 1}", f"{ours['baseline'][k]:.3f}", f"{paper_base[k]:.3f}", f"{at_paper[k]:.3f}",
+             f"{paper_opt[k]:.3f}", f"{ours['vibration_optimum'][k]:.3f}")
+            for k, (kind, rank) in enumerate(plots.TABLE_3_MODES)]
+    return ["## Frequencies (Table 3, per rev)", "",
+            *markdown_table(("mode", "baseline, ours", "baseline, paper", "paper's optimum design, ours",
+                             "paper's optimum, paper", "our optimum design"), rows),
+            "", "The structural model reproduces Table 3 at both of the paper's designs (uniform blade, 0.02R root "
+            "offset, k_m/R = 0.0283 fitted to the baseline torsion). Our vibration optimum is a different design, "
+            "so its frequencies move differently.", ""]
+
+
+def _table_5_cells(ours: dict, published: dict) -> list:
+    paper = published["change_percent"]
+    return [f"{value:+.2f}" for key in ("lag_damping_percent", "J_v", "J_d1", "J_d2")
+            for value in (ours[key], paper[key])]
 
 
 def stability_tables(results: dict) -> list:
     upper = results["upper_level"]
     cases = {case.get("c"): case for case in upper["stability_optima"]}
-    unconstrained = cases[None]
-    change = unconstrained["verified"]["change_percent"]
-    lines = ["## Stability (Table 5, Eqs. 12-14)", "",
-             f"Unconstrained: ours [{_design_row(unconstrained['design'])}], damping {change['lag_damping_percent']:+.1f} %, "
-             f"J_v {change['J_v']:+.1f} %, J_d1 {change['J_d1']:+.1f} %; paper [0.0081, 0.0335, 0.0046, 0.75], "
-             "+125 %, +59 %, +275 %.", ""]
+    change = cases[None]["verified"]["change_percent"]
     paper_at = upper["paper_optima"]["stability_unconstrained"]["change_percent"]
-    lines += [f"Our analysis at the paper's unconstrained design: damping {paper_at['lag_damping_percent']:+.1f} %, "
-              f"J_v {paper_at['J_v']:+.1f} %, J_d1 {paper_at['J_d1']:+.1f} %.", "",
-              "| c (%) | damping, ours | paper | J_v, ours | paper | J_d1, ours | paper | J_d2, ours | paper | "
-              "our design | paper's design |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for c, published in formulation_check.TABLE_5.items():
-        ours = cases[c]["verified"]["change_percent"]
-        lines.append(f"| {100 * c:.0f} | {ours['lag_damping_percent']:+.2f} | {published['damping_increase']:+.2f} | "
-                     f"{ours['J_v']:+.2f} | {published['J_v']:+.2f} | {ours['J_d1']:+.2f} | {published['J_d1']:+.2f} | "
-                     f"{ours['J_d2']:+.2f} | {published['J_d2']:+.2f} | {_design_row(cases[c]['design'])} | "
-                     f"{', '.join(published['optimum'])} |")
-    lines += ["", "Our values are analysis-verified at the surface optimum, as the paper's are. "
-              + _sentence(REASONS["damping"]), "",
-              "Our analysis at the paper's Table 5 designs (percent changes from our baseline):", "",
-              "| c (%) | damping | paper | J_v | paper | J_d1 | paper | J_d2 | paper |",
-              "|---|---|---|---|---|---|---|---|---|"]
-    for c, published in formulation_check.TABLE_5.items():
-        ours = upper["paper_optima"][f"stability_c{round(100 * c):02d}"]["change_percent"]
-        lines.append(f"| {100 * c:.0f} | {ours['lag_damping_percent']:+.2f} | {published['damping_increase']:+.2f} | "
-                     f"{ours['J_v']:+.2f} | {published['J_v']:+.2f} | {ours['J_d1']:+.2f} | {published['J_d1']:+.2f} | "
-                     f"{ours['J_d2']:+.2f} | {published['J_d2']:+.2f} |")
-    at_paper = [upper["paper_optima"][f"stability_c{round(100 * c):02d}"]["change_percent"]
-                for c in formulation_check.TABLE_5]
+    columns = ("c (%)", "damping, ours", "paper", "J_v, ours", "paper", "J_d1, ours", "paper", "J_d2, ours", "paper")
+    rows = [(f"{100 * c:.0f}", *_table_5_cells(cases[c]["verified"]["change_percent"], published),
+             _design_row(cases[c]["design"]), ", ".join(published["design"])) for c, published in TABLE_5.items()]
+    lines = ["## Stability (Table 5, Eqs. 12-14)", "",
+             f"Unconstrained: ours [{_design_row(cases[None]['design'])}], "
+             f"damping {change['lag_damping_percent']:+.1f} %, J_v {change['J_v']:+.1f} %, "
+             f"J_d1 {change['J_d1']:+.1f} %; paper [0.0081, 0.0335, 0.0046, 0.75], "
+             "+125 %, +59 %, +275 %.", "",
+             f"Our analysis at the paper's unconstrained design: damping {paper_at['lag_damping_percent']:+.1f} %, "
+             f"J_v {paper_at['J_v']:+.1f} %, J_d1 {paper_at['J_d1']:+.1f} %.", "",
+             *markdown_table(columns + ("our design", "paper's design"), rows),
+             "", "Our values are analysis-verified at the surface optimum, as the paper's are. "
+             + _sentence(REASONS["damping"]), "",
+             "Our analysis at the paper's Table 5 designs (percent changes from our baseline):", ""]
+    at_paper = {c: upper["paper_optima"][f"stability_c{round(100 * c):02d}"]["change_percent"] for c in TABLE_5}
+    lines += markdown_table(("c (%)", "damping", "paper", "J_v", "paper", "J_d1", "paper", "J_d2", "paper"),
+                            [(f"{100 * c:.0f}", *_table_5_cells(at_paper[c], published))
+                             for c, published in TABLE_5.items()])
+    at_paper = list(at_paper.values())
     trends = ((_rising([row["lag_damping_percent"] for row in at_paper]), "the damping rises with c",
                "the damping does not rise steadily with c"),
               (all(row["J_d1"] > 0 for row in at_paper), "J_d1 rises", "J_d1 does not always rise"),
@@ -187,50 +177,52 @@ def stability_tables(results: dict) -> list:
 
 def formulation_tables(results: dict) -> list:
     check = results["formulation_check"]
-    lines = ["## Formulation check: the paper's printed surfaces (Eqs. 18-21) re-optimized", "",
-             "| case | our optimum of the printed surfaces | paper (Table 5) | match to printed digits |", "|---|---|---|---|"]
+    rows = []
     for case in check["stability"]["cases"]:
-        found = case["optimum"]
         comparison = case["comparison"]
         status = "yes" if comparison["all_match"] else (
             "within one unit of the last digit" if comparison["all_within_one_unit"] else "no")
-        lines.append(f"| {case['case']} | {', '.join(f'{found[k]:.5g}' for k in formulation_check.DESIGN_VARIABLES)} | "
-                     f"{', '.join(str(v) for v in case['published']['optimum'])} | {status} |")
+        rows.append((case["case"], ", ".join(f"{value:.5g}" for value in case["optimum"].values()),
+                     ", ".join(str(v) for v in case["published"]["design"]), status))
     vibration = check["vibration"]
     at_table_2 = vibration["at_table_2"]["exact_gj_coding"]["rs_values"]["J_v"]
     eigenvalues = vibration["hessians"]["J_v"]["eigenvalues"]
-    lines += ["", "The c = 5 % row violates the printed J_d2 constraint (the paper's row is the optimum without it); "
-              "c = 10-25 % and the unconstrained vertex are reproduced (see the per-case comparison in "
-              "`results.json`).", "",
-              f"The printed vibration surface (Eq. 15) gives J_v = {at_table_2:.3f} at the Table 2 optimum (a sum of load "
-              f"norms cannot be negative) and its Hessian is indefinite (eigenvalues "
-              f"{', '.join(f'{e:.3f}' for e in eigenvalues)}): Table 2 cannot come from Eqs. 15-17 as printed.", ""]
-    return lines
+    return ["## Formulation check: the paper's printed surfaces (Eqs. 18-21) re-optimized", "",
+            *markdown_table(("case", "our optimum of the printed surfaces", "paper (Table 5)",
+                             "match to printed digits"), rows),
+            "", "The c = 5 % row violates the printed J_d2 constraint (the paper's row is the optimum without it); "
+            "c = 10-25 % and the unconstrained vertex are reproduced (see the per-case comparison in "
+            "`results.json`).", "",
+            f"The printed vibration surface (Eq. 15) gives J_v = {at_table_2:.3f} at the Table 2 optimum (a sum of "
+            f"load norms cannot be negative) and its Hessian is indefinite (eigenvalues "
+            f"{', '.join(f'{e:.3f}' for e in eigenvalues)}): Table 2 cannot come from Eqs. 15-17 as printed.", ""]
+
+
+PUBLISHED_BY_LABEL = {"baseline (Table 7)": 7, "paper's Table 8 targets": 8, "paper's Table 9 targets": 9,
+                      "paper's Table 10 targets": 10}
 
 
 def box_beam_tables(results: dict) -> list:
-    lines = ["## Lower level: box beams by genetic algorithm (Tables 7-10, Eq. 23)", "",
-             "| targets | material | b x h (in), ours | paper | theta_2..7 (deg), ours | paper | stiffness errors (%) "
-             "EI_flap, EI_lag, GJ | J | box / nonstructural mass (kg/m) | paper |", "|---|---|---|---|---|---|---|---|---|---|"]
-    published_by_label = {"baseline (Table 7)": 7, "paper's Table 8 targets": 8, "paper's Table 9 targets": 9,
-                          "paper's Table 10 targets": 10}
+    rows = []
     for label, result in results["lower_level"].items():
-        table = published_by_label.get(label)
+        table = PUBLISHED_BY_LABEL.get(label)
         for material, design in result["materials"].items():
-            published = lower_level.PUBLISHED_TABLES[table]["materials"][material] if table else None
-            errors = ", ".join(f"{100 * design['relative_errors'][k]:+.1f}" for k in ("EI_flap", "EI_lag", "GJ"))
-            paper_size = f"{published['width_in']:.2f} x {published['height_in']:.2f}" if published else "-"
-            paper_theta = ", ".join(f"{t:g}" for t in published["theta"][1:]) if published else "-"
-            paper_mass = f"{published['box_mass']:.3f} / {published['nonstructural_mass']:.3f}" if published else "-"
-            lines.append(f"| {label} | {design['material_label']} | {design['width_in']:.2f} x {design['height_in']:.2f} | "
-                         f"{paper_size} | {', '.join(f'{t:g}' for t in design['theta_deg'][1:])} | {paper_theta} | "
-                         f"{errors} | {design['objective']:.1e} | {design['box_mass']:.3f} / "
-                         f"{design['nonstructural_mass']:.3f} | {paper_mass} |")
-    lines += ["", "Only the numbers of 0, +-45 and 90 pairs affect the stiffness of these balanced walls, so the ply "
-              "order is one of many equivalents; compare group counts, not sequences. The GA settings are the paper's "
-              "(population 20, crossover 0.5, mutation 0.01) with restarts and a local refinement of breadth and "
-              "height (not in the paper).", ""]
-    return lines
+            paper = BOX_BEAM_TABLES[table]["materials"][material] if table else None
+            rows.append((label, design["material_label"], f"{design['width_in']:.2f} x {design['height_in']:.2f}",
+                         f"{paper['width_in']:.2f} x {paper['height_in']:.2f}" if paper else "-",
+                         ", ".join(f"{t:g}" for t in design["theta_deg"][1:]),
+                         ", ".join(f"{t:g}" for t in paper["theta"][1:]) if paper else "-",
+                         ", ".join(f"{100 * design['relative_errors'][k]:+.1f}" for k in ("EI_flap", "EI_lag", "GJ")),
+                         f"{design['objective']:.1e}", f"{design['box_mass']:.3f} / {design['nonstructural_mass']:.3f}",
+                         f"{paper['box_mass']:.3f} / {paper['nonstructural_mass']:.3f}" if paper else "-"))
+    return ["## Lower level: box beams by genetic algorithm (Tables 7-10, Eq. 23)", "",
+            *markdown_table(("targets", "material", "b x h (in), ours", "paper", "theta_2..7 (deg), ours", "paper",
+                             "stiffness errors (%) EI_flap, EI_lag, GJ", "J", "box / nonstructural mass (kg/m)",
+                             "paper"), rows),
+            "", "Only the numbers of 0, +-45 and 90 pairs affect the stiffness of these balanced walls, so the ply "
+            "order is one of many equivalents; compare group counts, not sequences. The GA settings are the paper's "
+            "(population 20, crossover 0.5, mutation 0.01) with restarts and a local refinement of breadth and "
+            "height (not in the paper).", ""]
 
 
 def markdown(results: dict) -> str:

@@ -10,7 +10,7 @@ surfaces (Eqs. 15-21) re-optimized. Lower level (``lower_level``): box beams by 
 algorithm for three materials matching the stiffness targets (Tables 7-10).
 
 ``mdo-rotor study run murugan2005 [--quick] [--out DIR]`` or
-``.venv/bin/python studies/murugan_ganguli_2005/run.py [--quick] [--out DIR]`` (default
+``python -m studies.murugan_ganguli_2005.run [--quick] [--out DIR]`` (default
 ``murugan2005_out/``): writes ``results.json``, ``report.md`` (every published table beside ours),
 plots, the N2 diagram (``n2.html``) and the recorded designs of experiments (``*_doe.sql``).
 About three minutes; ``--quick`` (coarser rotor model, shorter GA) under a minute.
@@ -19,44 +19,33 @@ About three minutes; ``--quick`` (coarser rotor model, shorter GA) under a minut
 from __future__ import annotations
 
 import argparse
-import sys
-import time
 import warnings
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
+from mdo_rotor.api import Timings, study_output
 
-import formulation_check  # noqa: E402
-import lower_level  # noqa: E402
-import plots  # noqa: E402
-import report  # noqa: E402
-import upper_level  # noqa: E402
+from . import DEFAULT_OUT, formulation_check, lower_level, plots, report, upper_level
+from .paper import BASELINE, BOX_BEAM_TABLES, DESIGN_VARIABLES, NAMES
 
-from mdo_rotor.api import study_output  # noqa: E402
-
-ALIASES = ("murugan2005",)
-DEFAULT_OUT = Path("murugan2005_out")
 OPTIMUM_TARGETS = "our vibration optimum"        # the box beams of results.json's box_beams
-NAMES = dict(zip(upper_level.DESIGN_VARIABLES, ("EI_flap", "EI_lag", "GJ", "mass")))
 
 
 def nondimensional_targets(design: dict) -> tuple:
     """(EI_flap, EI_lag, GJ, mass) of an upper-level design (nondimensional, Table 1 units)."""
-    return tuple(float(design[name]) for name in upper_level.DESIGN_VARIABLES)
+    return tuple(float(design[name]) for name in DESIGN_VARIABLES)
 
 
 def box_beam_targets(upper: dict, quick: bool) -> dict:
     """The stiffness and mass targets of the lower level: the baseline (Table 7), our own
     upper-level optima, and (full run) the paper's optima of Tables 8-10."""
-    targets = {"baseline (Table 7)": upper_level.BASELINE,
+    targets = {"baseline (Table 7)": BASELINE,
                OPTIMUM_TARGETS: nondimensional_targets(upper["vibration_optimum"]["design"])}
     stability = {case.get("c"): case for case in upper["stability_optima"]}
     targets["our unconstrained stability optimum"] = nondimensional_targets(stability[None]["design"])
     targets["our stability optimum, c = 5 %"] = nondimensional_targets(stability[0.05]["design"])
     if not quick:
         for table in (8, 9, 10):
-            published = lower_level.PUBLISHED_TABLES[table]
+            published = BOX_BEAM_TABLES[table]
             targets[f"paper's Table {table} targets"] = tuple(published["target"][k] for k in
                                                                ("EI_flap", "EI_lag", "GJ", "mass"))
     return targets
@@ -105,29 +94,23 @@ def _box_beam_summary(result: dict) -> dict:
 def main(argv=None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="coarser rotor model and shorter GA (under a minute)")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default murugan2005_out/)")
+    parser.add_argument("--out", type=Path, default=Path(DEFAULT_OUT), help="output folder (default murugan2005_out/)")
     args = parser.parse_args(argv)
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     out = args.out
     with study_output(out) as output:
-        seconds, started = {}, time.perf_counter()
-        upper = upper_level.run_upper_level(out, quick=args.quick)
-        output.partial["upper_level"] = upper
-        seconds["upper level"] = time.perf_counter() - started
-        mark = time.perf_counter()
-        check = formulation_check.run_formulation_check(num_starts=5 if args.quick else 20)
-        output.partial["formulation_check"] = check
-        seconds["formulation check"] = time.perf_counter() - mark
-        mark = time.perf_counter()
-        lower = {label: lower_level.design_box_beams(targets, quick=args.quick)
-                 for label, targets in box_beam_targets(upper, args.quick).items()}
-        seconds["lower level"] = time.perf_counter() - mark
-        mark = time.perf_counter()
-        figures = plots.make_plots(upper, lower, out)
-        plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
-        seconds["plots and N2"] = time.perf_counter() - mark
-        seconds["total"] = time.perf_counter() - started
-
+        seconds = Timings()
+        upper = output.partial["upper_level"] = seconds.measure(
+            "upper level", upper_level.run_upper_level, out, quick=args.quick)
+        check = output.partial["formulation_check"] = seconds.measure(
+            "formulation check", formulation_check.run_formulation_check, num_starts=5 if args.quick else 20)
+        with seconds.timing("lower level"):
+            lower = {label: lower_level.design_box_beams(targets, quick=args.quick)
+                     for label, targets in box_beam_targets(upper, args.quick).items()}
+        with seconds.timing("plots and N2"):
+            figures = plots.make_plots(upper, lower, out)
+            plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
+        seconds["total"] = sum(seconds.values())
         results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
                    "lower_level": lower, "figures": figures, "seconds": seconds}
         text = report.markdown(results)

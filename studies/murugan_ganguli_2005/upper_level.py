@@ -57,29 +57,20 @@ from __future__ import annotations
 import functools
 import itertools
 import math
-import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.components.structures.uniform_blade_comp import UniformBladeComp
-from mdo_rotor.components.surrogates.recorded_cases import fit_recorded_cases
-from mdo_rotor.components.surrogates.response_surface import QuadraticResponseSurface
-from mdo_rotor.components.surrogates.response_surface_comp import ResponseSurfaceComp
-from mdo_rotor.components.surrogates.smt_adapter import single_threaded_blas
-from mdo_rotor.components.trim.load_index_comp import HubLoadIndexComp, load_index
-from mdo_rotor.models.trimmed_vehicle import TrimmedVehicleGroup
-from mdo_rotor.optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
-from mdo_rotor.specs import load
-from mdo_rotor.study_output import json_ready
+from mdo_rotor.api import (CaseStatusDOEDriver, CentralCompositeGenerator, HubLoadIndexComp,
+                           QuadraticResponseSurface, Timings, TrimmedVehicleGroup, UniformBladeComp,
+                           fit_recorded_cases, json_ready, load, optimize_on_surrogates, percent_change,
+                           read_recorded_cases, run_analysis, run_recorded_doe, surface_summary)
 
+from .paper import BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
 
 VEHICLE = "murugan2005_helicopter"
-DESIGN_VARIABLES = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")
-BASELINE = (0.0108, 0.0268, 0.00615, 1.0)                # Table 1
-REFERENCE_MASS = load(VEHICLE).main_rotor.reference_scales()["mass_per_length"]   # m0, kg/m, Table 1
+REFERENCE_SCALES = load(VEHICLE).main_rotor.reference_scales()         # m0 Omega^2 R^n of Table 1
 ADVANCE_RATIO = 0.3
 GYRATION_RADIUS = 0.0283                                  # k_m/R: first torsion 4.551/rev (digest 2.2)
 MODE_COUNTS = {"flap": 4, "lag": 4, "torsion": 2}         # the paper's normal-mode basis
@@ -93,106 +84,13 @@ ROOT_HARMONICS = (1, 2)
 CCD_ALPHA = 2.0
 STABILITY_ALLOWANCES = (0.05, 0.10, 0.15, 0.20, 0.25)     # c of Eq. 14, Table 5
 ROBUSTNESS_PERTURBATION = 0.03                            # Table 4
-FEASIBILITY_TOLERANCE = 1e-6
 # Azimuths (a multiple of 4 above 16 for the 8/rev hub harmonics), beam elements, aerodynamic
 # annuli. Full: the 4/rev hub loads within about 5 % of a 20-annulus model; quick: about 20 %.
 DISCRETISATIONS = {"full": {"num_azimuth": 24, "num_elements": 10, "num_radial": 16},
                    "quick": {"num_azimuth": 20, "num_elements": 6, "num_radial": 6}}
-# The paper's optima (physical, as printed) and what its analysis gave there (percent changes from
-# the baseline): Table 2 and the text (J_v about -15 %), the unconstrained stability optimum (text)
-# and Table 5.
-PAPER_OPTIMA = {
-    "vibration": {"design": (0.0062, 0.0134, 0.0033, 1.0999), "change_percent": {"J_v": -15.0}},
-    "stability_unconstrained": {"design": (0.0081, 0.0335, 0.0046, 0.75),
-                                "change_percent": {"lag_damping_percent": 125.0, "J_v": 59.0, "J_d1": 275.0}},
-    "stability_c05": {"design": (0.0081, 0.0335, 0.0051, 1.1847), "change_percent": {
-        "lag_damping_percent": 6.56, "J_v": -15.70, "J_d1": 12.32, "J_d2": -7.62}},
-    "stability_c10": {"design": (0.0081, 0.0335, 0.0050, 1.1728), "change_percent": {
-        "lag_damping_percent": 9.84, "J_v": -15.41, "J_d1": 13.79, "J_d2": -7.33}},
-    "stability_c15": {"design": (0.0081, 0.0335, 0.0049, 1.1616), "change_percent": {
-        "lag_damping_percent": 11.48, "J_v": -14.35, "J_d1": 15.27, "J_d2": -7.17}},
-    "stability_c20": {"design": (0.0081, 0.0335, 0.0048, 1.1508), "change_percent": {
-        "lag_damping_percent": 16.39, "J_v": -13.28, "J_d1": 17.21, "J_d2": -7.04}},
-    "stability_c25": {"design": (0.0081, 0.0335, 0.0047, 1.1405), "change_percent": {
-        "lag_damping_percent": 19.67, "J_v": -12.21, "J_d1": 18.91, "J_d2": -6.92}},
-}
-# Table 3 (per rev; mode number in the ascending order of the basis)
-PAPER_FREQUENCIES = {
-    "baseline": [("lag", 0.744, 1), ("flap", 1.146, 2), ("flap", 3.512, 3), ("torsion", 4.551, 5)],
-    "vibration": [("lag", 0.579, 1), ("flap", 1.105, 2), ("flap", 3.097, 3), ("torsion", 3.223, 4)],
-}
 _PROBLEM_NUMBERS = itertools.count(1)        # OpenMDAO wants every problem name unique
 RECORDED = list(FITTED) + ["frequencies_per_rev", "real_part_per_rev", "frequency_per_rev", "hub_loads_nrev",
-                              "root_loads_nrev", "collective", "cyclic_cos", "cyclic_sin", "shaft_angle", "CT_sigma"]
-
-
-# -- design spaces ----------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class DesignSpace:
-    """Coded design space ``p = BASELINE + scale x`` with optimization bounds ``|x_i| <= bound``.
-
-    ``scale`` (per coded unit, nondimensional like the variables) and ``bound`` (coded) as in
-    the module docstring."""
-
-    name: str
-    scale: tuple
-    bound: float
-    description: str
-
-    @property
-    def center(self) -> np.ndarray:
-        return np.array(BASELINE)
-
-    def to_physical(self, coded) -> np.ndarray:
-        """Physical design ``(4,)`` of coded ``x``: ``p = p_0 + s x``."""
-        return self.center + np.array(self.scale) * _vector(coded, "coded design")
-
-    def to_coded(self, design) -> np.ndarray:
-        """Coded ``x`` of a physical design (dict by name or 4 values)."""
-        return (_design_vector(design) - self.center) / np.array(self.scale)
-
-
-SPACES = {
-    "vibration": DesignSpace("vibration", (0.25 * 0.0108, 0.25 * 0.0268, 0.25 * 0.00615, 0.05), 2.0,
-                             "+-1 = +-25 % stiffness, +-5 % mass; bounds x in [-2, 2]^4 (Eqs. 10-11)"),
-    "stability": DesignSpace("stability", (0.25 * 0.0108, 0.25 * 0.0268, 0.25 * 0.00615, 0.25), 1.0,
-                             "+-1 = +-25 % of every variable; bounds x in [-1, 1]^4 (Eqs. 12-14)"),
-}
-
-
-def design_space(space) -> DesignSpace:
-    """The :class:`DesignSpace` of a name (``"vibration"``, ``"stability"``) or itself."""
-    if isinstance(space, DesignSpace):
-        return space
-    if space not in SPACES:
-        raise ValueError(f"unknown design space {space!r}; the spaces are {sorted(SPACES)}")
-    return SPACES[space]
-
-
-def _vector(values, label: str) -> np.ndarray:
-    vector = np.asarray(values, dtype=float)
-    if vector.shape != (len(DESIGN_VARIABLES),):
-        raise ValueError(f"{label} must have {len(DESIGN_VARIABLES)} values ({', '.join(DESIGN_VARIABLES)}), "
-                         f"got shape {vector.shape}")
-    if not np.all(np.isfinite(vector)):
-        raise ValueError(f"{label} must be finite, got {vector.tolist()}")
-    return vector
-
-
-def _design_vector(design) -> np.ndarray:
-    """4 physical values from a dict ``{name: value}`` or a sequence in DESIGN_VARIABLES order."""
-    if isinstance(design, dict):
-        missing = [name for name in DESIGN_VARIABLES if name not in design]
-        extra = sorted(set(design) - set(DESIGN_VARIABLES))
-        if missing or extra:
-            raise ValueError(f"a design needs exactly {list(DESIGN_VARIABLES)}; missing {missing}, unknown {extra}")
-        design = [design[name] for name in DESIGN_VARIABLES]
-    vector = _vector(design, "design")
-    if np.any(vector <= 0.0):
-        bad = [name for name, value in zip(DESIGN_VARIABLES, vector) if value <= 0.0]
-        raise ValueError(f"stiffness and mass must be positive; {', '.join(bad)} are not: {vector.tolist()}")
-    return vector
+                           "root_loads_nrev", "collective", "cyclic_cos", "cyclic_sin", "shaft_angle", "CT_sigma"]
 
 
 def coded_to_physical(space, coded) -> dict:
@@ -205,18 +103,9 @@ def physical_to_coded(space, design) -> list:
     return design_space(space).to_coded(design).tolist()
 
 
-def percent_change(value, reference) -> float:
-    """``100 (value/reference - 1)``."""
-    return 100.0 * (float(value) / float(reference) - 1.0)
-
-
-# -- the objective functions ------------------------------------------------------------------
-
-@functools.lru_cache(maxsize=1)
 def load_reference() -> tuple:
     """``(m0 Omega^2 R^2 (N), m0 Omega^2 R^3 (N*m))`` of Table 1's rotor."""
-    scales = load(VEHICLE).main_rotor.reference_scales()
-    return scales["force"], scales["moment"]
+    return REFERENCE_SCALES["force"], REFERENCE_SCALES["moment"]
 
 
 # -- the analysis -----------------------------------------------------------------------------
@@ -231,10 +120,10 @@ def _build_problem(quick: bool, name: str) -> om.Problem:
     vehicle = load(VEHICLE)
     rotor = vehicle.main_rotor
     grid = discretisation(quick)
-    problem = om.Problem(name=_unique(name), reports=False)
+    problem = om.Problem(name=f"{name}_{next(_PROBLEM_NUMBERS)}", reports=False)
     model = problem.model
-    blade = UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_MASS, radius=rotor.radius,
-                             rotor_speed=rotor.rotor_speed, gyration_radius=GYRATION_RADIUS)
+    blade = UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_SCALES["mass_per_length"],
+                             radius=rotor.radius, rotor_speed=rotor.rotor_speed, gyration_radius=GYRATION_RADIUS)
     group = TrimmedVehicleGroup(vehicle=vehicle, inflow="linear", unsteady=True, stability=True,
                                 mode_counts=MODE_COUNTS, structure=blade, **grid)
     model.add_subsystem("rotor", group, promotes=["*"])
@@ -251,10 +140,6 @@ def _build_problem(quick: bool, name: str) -> om.Problem:
     model.connect("frequency_per_rev", "lag_damping.frequency", src_indices=[first_lag])
     model.add_subsystem("log_vibration", om.ExecComp("log_J_v = log(J_v)", has_diag_partials=True), promotes=["*"])
     return problem
-
-
-def _unique(name: str) -> str:
-    return f"{name}_{next(_PROBLEM_NUMBERS)}"
 
 
 def _set_baseline(problem: om.Problem) -> None:
@@ -274,16 +159,10 @@ def analysis_problem(quick: bool = False, space=None, name: str | None = None) -
     space (what :class:`CentralCompositeGenerator` maps its factorial points to)."""
     problem = _build_problem(quick, name or f"murugan2005_analysis{'_quick' if quick else ''}")
     if space is not None:
-        _add_design_variables(problem, design_space(space))
+        design_space(space).add_design_vars(problem.model, level=1.0)
     problem.setup()
     _set_baseline(problem)
     return problem
-
-
-def _add_design_variables(problem: om.Problem, space: DesignSpace) -> None:
-    lower, upper = space.to_physical(-np.ones(4)), space.to_physical(np.ones(4))
-    for name, low, high in zip(DESIGN_VARIABLES, lower, upper):
-        problem.model.add_design_var(name, lower=low, upper=high)
 
 
 def mode_table(problem: om.Problem) -> list:
@@ -312,23 +191,16 @@ def evaluate(design, quick: bool = False) -> dict:
     ``message``, ``responses`` (J_v, J_d1, J_d2, lag_damping_percent; None if the analysis
     failed), ``hub_loads_4rev`` (:func:`hub_load_components`), ``modes`` (:func:`mode_table`),
     ``seconds``."""
-    vector = _design_vector(design)
+    vector = SPACES["vibration"].check_design(design)
     problem = _shared_problem(bool(quick))
-    for name, value in zip(DESIGN_VARIABLES, vector):
-        problem.set_val(name, value)
-    started = time.perf_counter()
-    result = {"design": dict(zip(DESIGN_VARIABLES, vector.tolist()))}
-    try:
-        with single_threaded_blas():
-            problem.run_model()
-    except om.AnalysisError as failure:
-        message = str(failure).strip().splitlines()
-        return {**result, "success": False, "message": message[-1] if message else "analysis failed",
-                "responses": None, "hub_loads_4rev": None, "modes": None, "seconds": time.perf_counter() - started}
+    run = run_analysis(problem, dict(zip(DESIGN_VARIABLES, vector)))
+    result = {"design": dict(zip(DESIGN_VARIABLES, vector.tolist())), "success": run["success"],
+              "message": run["message"]}
+    if not run["success"]:
+        return {**result, "responses": None, "hub_loads_4rev": None, "modes": None, "seconds": run["seconds"]}
     responses = {name: float(problem.get_val(name)[0]) for name in RESPONSES}
-    return {**result, "success": True, "message": "", "responses": responses,
-            "hub_loads_4rev": hub_load_components(problem), "modes": mode_table(problem),
-            "seconds": time.perf_counter() - started}
+    return {**result, "responses": responses, "hub_loads_4rev": hub_load_components(problem),
+            "modes": mode_table(problem), "seconds": run["seconds"]}
 
 
 def hub_load_components(problem: om.Problem) -> dict:
@@ -378,56 +250,28 @@ def run_doe(space, quick: bool = False, recorder_path=None) -> dict:
     ``frequencies_per_rev``), ``num_failed``, ``seconds``."""
     space = design_space(space)
     path = Path(recorder_path or f"{space.name}_doe.sql").resolve()
-    path.parent.mkdir(parents=True, exist_ok=True)
     problem = _build_problem(quick, f"murugan2005_{space.name}_doe")
-    _add_design_variables(problem, space)
-    problem.driver = CaseStatusDOEDriver(CentralCompositeGenerator(alpha=CCD_ALPHA, center_points=1,
-                                                                   bounds_at="factorial"))
-    problem.driver.recording_options["includes"] = RECORDED
-    problem.driver.add_recorder(om.SqliteRecorder(str(path)))
-    problem.setup()
-    _set_baseline(problem)
-    started = time.perf_counter()
-    with single_threaded_blas():
-        problem.run_driver()
-    seconds = time.perf_counter() - started
-    problem.cleanup()
-    cases = read_doe(path, space)
+    space.add_design_vars(problem.model, level=1.0)
+    driver = CaseStatusDOEDriver(CentralCompositeGenerator(alpha=CCD_ALPHA, center_points=1, bounds_at="factorial"))
+    seconds = run_recorded_doe(problem, driver, path, RECORDED, prepare=_set_baseline)
+    cases = read_recorded_cases(path, DESIGN_VARIABLES, RESPONSES, vectors=("frequencies_per_rev",))
+    for case in cases:
+        case["coded"] = space.to_coded(case["design"]).round(12).tolist()
     return json_ready({"space": space.name, "recorder_path": str(path), "quick": bool(quick), "cases": cases,
                       "num_failed": sum(not case["success"] for case in cases), "seconds": seconds})
 
 
-def read_doe(recorder_path, space) -> list:
-    """The recorded cases of a :func:`run_doe` recording, as in its ``cases``."""
-    space = design_space(space)
-    reader = om.CaseReader(str(recorder_path))
-    cases = []
-    for case in reader.get_cases("driver", recurse=False):
-        design = np.array([float(np.ravel(case.get_val(name))[0]) for name in DESIGN_VARIABLES])
-        entry = {"name": case.name, "coded": space.to_coded(design).round(12).tolist(),
-                 "design": dict(zip(DESIGN_VARIABLES, design.tolist())), "success": bool(case.success)}
-        if case.success:
-            entry.update(message="", responses={name: float(np.ravel(case.get_val(name))[0]) for name in RESPONSES},
-                         frequencies_per_rev=np.ravel(case.get_val("frequencies_per_rev")).tolist())
-        else:
-            lines = (case.msg or "").strip().splitlines()
-            entry.update(message=lines[-1].strip() if lines else "failed", responses=None, frequencies_per_rev=None)
-        cases.append(entry)
-    return cases
-
-
 def fit_surfaces(doe, space=None) -> dict:
-    """Quadratic response surfaces (Eq. 5) of J_v, J_d1, J_d2 and lag damping in the coded
-    variables of the space, from a :func:`run_doe` result (or its recording path and ``space``).
+    """Quadratic response surfaces (Eq. 5) of J_v, J_d1, J_d2, lag damping and ln J_v in the
+    coded variables of the space, from a :func:`run_doe` result (or its recording path and
+    ``space``).
 
     Returns ``space``, ``coefficient_names`` (b0, b1..b4, b12..b34, b11..b44: the order of Eqs.
-    15-21), ``surfaces`` (per response: ``coefficients`` and the fit statistics ``r_squared``,
-    ``adjusted_r_squared``, ``rms_error``, ``loo_rms_error`` and ``loo_max_error`` (RMS and
-    largest leave-one-out residual over the cases that can be left out), ``loo_rms_error_percent``
-    (of the intercept), ``loo_residuals``, ``unit_leverage_cases``), ``used_cases``,
-    ``skipped_cases``. With alpha = 2 and one centre run the centre run has unit leverage (the
-    other 24 lie on the sphere |x| = 2): the intercept is exactly the baseline analysis and the
-    centre run cannot be left out (docs/theory/optimization_doe.md)."""
+    15-21), ``surfaces`` (per response: :func:`~mdo_rotor.api.surface_summary` and
+    ``unit_leverage_cases``), ``used_cases``, ``skipped_cases``. With alpha = 2 and one centre run
+    the centre run has unit leverage (the other 24 lie on the sphere |x| = 2): the intercept is
+    exactly the baseline analysis and the centre run cannot be left out
+    (docs/theory/optimization_doe.md)."""
     if isinstance(doe, dict):
         path, space = doe["recorder_path"], doe["space"] if space is None else space
     else:
@@ -437,22 +281,12 @@ def fit_surfaces(doe, space=None) -> dict:
     space = design_space(space)
     coding = {name: (center, scale) for name, center, scale in zip(DESIGN_VARIABLES, BASELINE, space.scale)}
     fit = fit_recorded_cases(str(path), inputs=list(DESIGN_VARIABLES), responses=list(FITTED), coding=coding)
-    surfaces = {}
-    for name in FITTED:
-        surface = fit[name]
-        stats = surface.statistics
-        loo = stats.loo_residuals[np.isfinite(stats.loo_residuals)]
-        loo_rms = float(np.sqrt(np.mean(loo**2))) if loo.size else math.nan
-        surfaces[name] = {"coefficients": surface.coefficients.tolist(), "r_squared": stats.r_squared,
-                          "adjusted_r_squared": stats.adjusted_r_squared, "rms_error": stats.rms_error,
-                          "loo_rms_error": loo_rms, "loo_max_error": float(np.max(np.abs(loo))) if loo.size else None,
-                          "loo_rms_error_percent": 100.0 * loo_rms / abs(surface.coefficients[0]),
-                          "loo_residuals": stats.loo_residuals.tolist(),
-                          "unit_leverage_cases": [fit.used_cases[i] for i in stats.unit_leverage_cases]}
-    names = fit[RESPONSES[0]].coefficient_names
+    surfaces = {name: {**surface_summary(fit[name]), "unit_leverage_cases": [
+        fit.used_cases[i] for i in fit[name].statistics.unit_leverage_cases]} for name in FITTED}
     return json_ready({"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in
                                                                enumerate(DESIGN_VARIABLES)],
-                      "coefficient_names": names, "surfaces": surfaces, "used_cases": list(fit.used_cases),
+                      "coefficient_names": fit[RESPONSES[0]].coefficient_names, "surfaces": surfaces,
+                      "used_cases": list(fit.used_cases),
                       "skipped_cases": [{"name": c.name, "reason": c.reason} for c in fit.skipped_cases]})
 
 
@@ -469,74 +303,27 @@ def response_surfaces(surfaces) -> dict:
 
 # -- optimization on the response surfaces ----------------------------------------------------
 
-def _start_points(bound: float, starts: int, seed: int) -> np.ndarray:
-    """The centre, then seeded uniform points in the box ``[-bound, bound]^4``."""
-    if isinstance(starts, bool) or not isinstance(starts, int) or starts < 1:
-        raise ValueError(f"starts must be a positive integer, got {starts!r}")
-    rng = np.random.default_rng(seed)
-    return np.vstack([np.zeros(len(DESIGN_VARIABLES)), rng.uniform(-bound, bound, (starts - 1, len(DESIGN_VARIABLES)))])
-
-
-def _optimize(rs: dict, objective: str, maximize: bool, limits: dict, bound: float, starts: int, seed: int) -> dict:
-    """SLSQP on the response surfaces from every start point: the best feasible optimum (the
-    least infeasible if none is) and a summary of each start (``violation``: the largest
-    constraint excess relative to its limit)."""
-    names = [objective] + list(limits)
-    missing = [name for name in names if name not in rs]
-    if missing:
-        raise ValueError(f"the response surfaces lack {missing}; they have {sorted(rs)}")
-    problem = om.Problem(name=_unique(f"murugan2005_rs_{objective}"), reports=False)
-    problem.model.add_subsystem("rs", ResponseSurfaceComp(surfaces={name: rs[name] for name in names}),
-                                promotes=["*"])
-    problem.model.add_design_var("x", lower=-bound, upper=bound)
-    # scaled by the baseline values (J_v is of order 1e-3), so SLSQP's tolerances are relative
-    zero = np.zeros(len(DESIGN_VARIABLES))
-    reference = abs(float(rs[objective](zero))) or 1.0
-    problem.model.add_objective(objective, ref=-reference if maximize else reference)
-    for name, upper in limits.items():
-        problem.model.add_constraint(name, upper=upper, ref=abs(upper) or 1.0)
-    problem.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", tol=1e-10, maxiter=200, disp=False)
-    problem.setup()
-    runs = []
-    for start in _start_points(bound, starts, seed):
-        problem.set_val("x", start)
-        problem.run_driver()
-        x = np.clip(problem.get_val("x"), -bound, bound)
-        problem.set_val("x", x)
-        problem.run_model()
-        values = {name: float(problem.get_val(name)[0]) for name in names}
-        violation = max([0.0] + [(values[name] - upper) / (abs(upper) or 1.0) for name, upper in limits.items()])
-        runs.append({"start": start.tolist(), "coded": x.tolist(), "objective": values[objective],
-                     "violation": violation, "values": values})
-    feasible = [run for run in runs if run["violation"] <= FEASIBILITY_TOLERANCE]
-    sign = -1.0 if maximize else 1.0
-    best = min(feasible, key=lambda r: sign * r["objective"]) if feasible else min(runs, key=lambda r: r["violation"])
-    return {"best": best, "feasible": bool(feasible), "runs": runs}
-
-
-def _optimum_report(problem_name: str, space: DesignSpace, rs: dict, search: dict, limits: dict,
-                    verify_design: bool, quick: bool) -> dict:
-    best = search["best"]
-    x = np.array(best["coded"])
+def _optimum_report(problem_name: str, space, rs: dict, search, limits: dict, verify_design: bool,
+                    quick: bool) -> dict:
+    x = np.array(search.best["coded"])
     design = space.to_physical(x)
     baseline = {name: float(surface(np.zeros(len(DESIGN_VARIABLES)))) for name, surface in rs.items()}
     prediction = {name: float(surface(x)) for name, surface in rs.items()}
     result = {"problem": problem_name, "space": space.name, "coded": x.tolist(),
               "design": dict(zip(DESIGN_VARIABLES, design.tolist())),
               "design_change_percent": {n: percent_change(v, b) for n, v, b in zip(DESIGN_VARIABLES, design, BASELINE)},
-              "at_bound": [bool(abs(abs(xi) - space.bound) < 1e-6) for xi in x],
-              "constraint_limits": limits, "feasible": search["feasible"],
+              "at_bound": space.at_bound(x), "constraint_limits": limits, "feasible": search.feasible,
               "active_constraints": [name for name, upper in limits.items()
                                      if prediction[name] >= upper - 1e-6 * (abs(upper) or 1.0)],
               "rs_baseline": baseline, "rs_prediction": prediction,
               "rs_change_percent": {name: percent_change(prediction[name], baseline[name]) for name in prediction},
-              "starts": [{k: run[k] for k in ("start", "coded", "objective", "violation")} for run in search["runs"]]}
+              "starts": [{k: run[k] for k in ("start", "coded", "objective", "violation")} for run in search.runs]}
     if verify_design:
         result["verified"] = verify(design, quick)
     return json_ready(result)
 
 
-def _checked_space(surfaces, expected: str) -> DesignSpace:
+def _checked_space(surfaces, expected: str):
     space = surfaces.get("space") if isinstance(surfaces, dict) else None
     if space != expected:
         raise ValueError(f"these response surfaces are of the {space!r} design space; this problem needs "
@@ -562,9 +349,9 @@ def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: 
         raise ValueError(f"objective must be 'log_J_v' or 'J_v', got {objective!r}")
     space = _checked_space(surfaces, "vibration")
     rs = response_surfaces(surfaces)
-    zero = np.zeros(len(DESIGN_VARIABLES))
-    limits = {name: float(rs[name](zero)) for name in ("J_d1", "J_d2")}
-    search = _optimize(rs, objective, False, limits, space.bound, starts, seed)
+    limits = {name: float(rs[name](np.zeros(len(DESIGN_VARIABLES)))) for name in ("J_d1", "J_d2")}
+    search = optimize_on_surrogates({name: rs[name] for name in (objective, *limits)}, objective, space,
+                                    limits=limits, num_starts=starts, seed=seed)
     report = _optimum_report("vibration", space, rs, search, limits, verify_optimum, quick)
     report["objective"] = objective
     predicted = report["rs_prediction"]
@@ -588,7 +375,9 @@ def optimize_stability(surfaces, c: float | None = None, *, verify_optimum: bool
     rs = response_surfaces(surfaces)
     zero = np.zeros(len(DESIGN_VARIABLES))
     limits = {} if c is None else {name: (1.0 + c) * float(rs[name](zero)) for name in ("J_v", "J_d1", "J_d2")}
-    search = _optimize(rs, "lag_damping_percent", True, limits, space.bound, starts, seed)
+    search = optimize_on_surrogates({name: rs[name] for name in ("lag_damping_percent", *limits)},
+                                    "lag_damping_percent", space, maximize=True, limits=limits, num_starts=starts,
+                                    seed=seed)
     result = _optimum_report("stability", space, rs, search, limits, verify_optimum, quick)
     result["c"] = c
     return result
@@ -608,7 +397,7 @@ def robustness(design, quick: bool = False, perturbation: float = ROBUSTNESS_PER
     the analysis failed) and ``mean_change_percent`` over the successful perturbed analyses."""
     if isinstance(perturbation, bool) or not isinstance(perturbation, (int, float)) or not 0 < perturbation < 1:
         raise ValueError(f"perturbation must be a fraction in (0, 1), got {perturbation!r}")
-    center = _design_vector(design)
+    center = SPACES["vibration"].check_design(design)
     reference = _baseline(bool(quick))["responses"]["J_v"]
 
     def point(vector):
@@ -644,44 +433,23 @@ def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0
     ``seconds`` per step."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    seconds, started = {}, time.perf_counter()
-
-    def timed(label, function, *args, **kwargs):
-        start = time.perf_counter()
-        value = function(*args, **kwargs)
-        seconds[label] = time.perf_counter() - start
-        return value
-
-    baseline = timed("baseline", verify, BASELINE, quick)
+    seconds = Timings()
+    baseline = seconds.measure("baseline", verify, BASELINE, quick)
     results = {"quick": bool(quick), "discretisation": discretisation(quick), "baseline": baseline}
     for name in SPACES:
-        doe = timed(f"{name}_doe", run_doe, name, quick, out / f"{name}_doe.sql")
+        doe = seconds.measure(f"{name}_doe", run_doe, name, quick, out / f"{name}_doe.sql")
         results[f"{name}_doe"] = doe
-        results[f"{name}_surfaces"] = timed(f"{name}_fit", fit_surfaces, doe)
+        results[f"{name}_surfaces"] = seconds.measure(f"{name}_fit", fit_surfaces, doe)
     options = {"quick": quick, "starts": starts, "seed": seed}
-    vibration = timed("vibration_optimum", optimize_vibration, results["vibration_surfaces"], **options)
+    vibration = seconds.measure("vibration_optimum", optimize_vibration, results["vibration_surfaces"], **options)
     results["vibration_optimum"] = vibration
-    results["robustness"] = timed("robustness", robustness, vibration["design"], quick)
-    results["stability_optima"] = timed("stability_optima", stability_sweep, results["stability_surfaces"],
-                                        **options)
+    results["robustness"] = seconds.measure("robustness", robustness, vibration["design"], quick)
+    results["stability_optima"] = seconds.measure("stability_optima", stability_sweep,
+                                                  results["stability_surfaces"], **options)
     results["frequencies"] = {"baseline": baseline["modes"], "vibration_optimum": vibration["verified"]["modes"]}
-    results["paper_optima"] = timed("paper_optima", lambda: {
-        label: {"paper_change_percent": entry["change_percent"], **verify(entry["design"], quick)}
-        for label, entry in PAPER_OPTIMA.items()})
-    seconds["total"] = time.perf_counter() - started
+    results["paper_optima"] = seconds.measure("paper_optima", lambda: {
+        label: {"paper_change_percent": entry["change_percent"], **verify(printed_design(label), quick)}
+        for label, entry in OPTIMA.items()})
+    seconds["total"] = sum(seconds.values())
     results["seconds"] = seconds
     return json_ready(results)
-
-
-def ccd_points() -> list:
-    """The 25 coded points in run order (factorial, axial at +-2, centre)."""
-    return central_composite_design(len(DESIGN_VARIABLES), alpha=CCD_ALPHA, center_points=1).tolist()
-
-
-__all__ = ["BASELINE", "DESIGN_VARIABLES", "DesignSpace", "HubLoadIndexComp", "PAPER_FREQUENCIES", "PAPER_OPTIMA",
-           "RESPONSES", "SPACES",
-           "analysis_problem", "ccd_points", "coded_to_physical", "design_space", "discretisation", "evaluate",
-           "hub_load_components",
-           "fit_surfaces", "load_index", "load_reference", "mode_table", "optimize_stability", "optimize_vibration",
-           "percent_change", "physical_to_coded", "read_doe", "response_surfaces", "robustness", "run_doe",
-           "run_upper_level", "stability_sweep", "verify"]

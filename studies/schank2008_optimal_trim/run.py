@@ -8,10 +8,11 @@ rotor speed dependent and by exterior penalty with it independent; and SLSQP bes
 nested (trimmed by Newton inside every evaluation) and all at once, with model-evaluation
 counts.
 
-Run from the repository root: ``.venv/bin/python studies/schank2008_optimal_trim/run.py
-[--quick] [--out DIR]`` (about fifteen minutes; ``--quick`` runs the hover cases on a coarser rotor
-model in about a minute). Prints the tables in Markdown (docs/validation/optimal_trim.md) and
-writes ``results.json`` and every driver's recorded iterations (``cases/*.sql``) to ``--out``.
+``mdo-rotor study run schank2008_trim [--quick] [--out DIR]`` or ``python -m
+studies.schank2008_optimal_trim.run [--quick] [--out DIR]`` (about fifteen minutes; ``--quick``
+runs the hover cases on a coarser rotor model in about a minute). Prints the tables in Markdown
+(docs/validation/optimal_trim.md) and writes ``results.json`` and every driver's recorded
+iterations (``cases/*.sql``) to ``--out``.
 """
 
 from __future__ import annotations
@@ -26,10 +27,9 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
-from mdo_rotor.api import load, study_output
+from mdo_rotor.api import (CT_SIGMA_MARGIN_REF, load, markdown_table, native_trim, optimal_trim_problem,
+                           result_summary, study_output)
 
-ALIASES = ("schank2008_trim",)
 FT, HP = 0.3048, 745.7
 VEHICLE = "schank2008_helicopter"
 HOVER_BOUNDS = (28.0, 40.2)                       # Eq. 3.24 (rad/s), starting at the table's 40.2
@@ -116,11 +116,9 @@ def hover_power_curve(vehicle, quick, rotor_speeds=np.arange(40.2, 29.9, -0.3)):
 
 
 def curve_markdown(curve) -> str:
-    lines = ["| Omega (rad/s) | power (hp) | CT/sigma |", "|---|---|---|"]
-    for omega, power, ct_sigma in curve:
-        cells = "no trim | -" if power is None else f"{power / HP:.1f} | {ct_sigma:.4f}"
-        lines.append(f"| {omega:.1f} | {cells} |")
-    return "\n".join(lines)
+    rows = [(f"{omega:.1f}", *(("no trim", "-") if power is None else (f"{power / HP:.1f}", f"{ct_sigma:.4f}")))
+            for omega, power, ct_sigma in curve]
+    return "\n".join(markdown_table(("Omega (rad/s)", "power (hp)", "CT/sigma"), rows))
 
 
 def cases(vehicle, quick, record_dir=None):
@@ -177,17 +175,17 @@ def cases(vehicle, quick, record_dir=None):
 
 
 def markdown(results) -> str:
-    lines = ["| case | success: termination | power (hp) | V (ft/s) | Omega (rad/s) | CT/sigma | iterations "
-             "| model evaluations | time (s) |", "|---|---|---|---|---|---|---|---|---|"]
+    rows = []
     for r in results:
         status = ("yes" if r["success"] else "no") + (f": {r['message']}" if r["message"] else "")
         if r["message"].startswith("AnalysisError") or not np.isfinite(r["power"]):   # no valid point
-            values = "- | - | - | -"
+            values = ("-",) * 4
         else:
-            values = (f"{r['power'] / HP:.1f} | {r['flight_speed'] / FT:.1f} | {r['rotor_speed']:.2f} | "
+            values = (f"{r['power'] / HP:.1f}", f"{r['flight_speed'] / FT:.1f}", f"{r['rotor_speed']:.2f}",
                       f"{r['CT_sigma']:.4f}")
-        lines.append(f"| {r['label']} | {status} | {values} | {r['iterations']} | {r['model_evaluations']} | "
-                     f"{r['seconds']:.0f} |")
+        rows.append((r["label"], status, *values, r["iterations"], r["model_evaluations"], f"{r['seconds']:.0f}"))
+    lines = markdown_table(("case", "success: termination", "power (hp)", "V (ft/s)", "Omega (rad/s)", "CT/sigma",
+                            "iterations", "model evaluations", "time (s)"), rows)
     for r in results:
         if "history" not in r:
             continue
@@ -199,15 +197,14 @@ def history_table(history) -> str:
     """GRG history in the thesis' layout, in its units (hp, ft/s, rad/s, deg; attitudes in rad)."""
     first = history[0]
     names = list(first["independents"]) + list(first["dependents"])
-    lines = ["| Iteration | Power (hp) | " + " | ".join(HEADERS.get(n, n) for n in names) + " | delta (hp) | Function |",
-             "|---|---|" + "---|" * len(names) + "---|---|"]
+    rows = []
     for row in history:
         values = {**row["independents"], **row["dependents"]}
-        cells = [display(name, values[name]) for name in names]
         delta = "" if row["delta"] is None else f"{row['delta'] / HP:.2f}"
-        lines.append(f"| {row['iteration']} | {row['objective'] / HP:.2f} | " + " | ".join(cells)
-                     + f" | {delta} | {row['function_calls']} |")
-    return "\n".join(lines)
+        rows.append((row["iteration"], f"{row['objective'] / HP:.2f}", *(display(name, values[name]) for name in names),
+                     delta, row["function_calls"]))
+    header = ("Iteration", "Power (hp)", *(HEADERS.get(n, n) for n in names), "delta (hp)", "Function")
+    return "\n".join(markdown_table(header, rows))
 
 
 HEADERS = {"slack[0]": "slack (CT/sigma)", "flight_speed": "V (ft/s)", "rotor_speed": "Omega (rad/s)",

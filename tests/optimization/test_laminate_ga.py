@@ -4,11 +4,9 @@ stiffnesses, reproducibility, bad input, and (slow) the twelve box beams of Tabl
 
 import dataclasses
 import functools
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 from openmdao.utils.assert_utils import assert_check_totals
 
 from mdo_rotor.components.structures.discrete_box_beam_comp import DiscreteBoxBeamComp
@@ -24,6 +22,7 @@ from mdo_rotor.optimization.laminate_ga import (
 )
 from mdo_rotor.specs import load
 from mdo_rotor.utils.testing import check_partials, run_component
+from studies.murugan_ganguli_2005.paper import BOX_BEAM_TABLES
 
 INCH = 0.0254
 PLY = 0.005 * INCH                      # seed 002: 0.005 in plies, 26 per wall
@@ -261,12 +260,10 @@ M0 = ROTOR.reference_scales()["mass_per_length"]                      # 6.46 kg/
 REFERENCE = ROTOR.reference_scales()["stiffness"]
 # Tables 7-10 from the study's data file: table -> ((EI_y, EI_z, GJ) / (m0 Omega^2 R^4), m/m0) and
 # table -> material -> (breadth in, height in, theta_1..theta_7 deg, non-structural mass kg/m).
-_TABLES = yaml.safe_load((Path(__file__).resolve().parents[2] / "studies" / "murugan_ganguli_2005"
-                          / "published_tables.yaml").read_text(encoding="utf-8"))["tables"]
 TABLE_TARGETS = {n: (tuple(t["target"][k] for k in ("EI_flap", "EI_lag", "GJ")), t["target"]["mass"])
-                 for n, t in _TABLES.items()}
+                 for n, t in BOX_BEAM_TABLES.items()}
 PUBLISHED = {n: {material: (d["width_in"], d["height_in"], tuple(d["theta"]), d["nonstructural_mass"])
-                 for material, d in t["materials"].items()} for n, t in _TABLES.items()}
+                 for material, d in t["materials"].items()} for n, t in BOX_BEAM_TABLES.items()}
 
 
 @pytest.mark.slow

@@ -1,26 +1,15 @@
-"""Study modules live in studies/<study>/ (not a package): load them by path."""
+"""The study modules are installed with mdo_rotor (the ``studies`` package): import them by name."""
 
-import importlib.util
-import sys
-from pathlib import Path
+import importlib
 
 import pytest
-
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
 
 
 @pytest.fixture(scope="session")
 def study_module():
-    """``load(study, module)``: the module ``studies/<study>/<module>.py``, registered in
-    ``sys.modules`` as ``<study>_<module>`` (dataclasses resolve their annotations there)."""
+    """``load(study, module)``: the module ``studies.<study>.<module>``."""
 
     def load(study: str, module: str):
-        name = f"{study}_{module}"
-        if name not in sys.modules:
-            spec = importlib.util.spec_from_file_location(name, STUDIES / study / f"{module}.py")
-            loaded = importlib.util.module_from_spec(spec)
-            sys.modules[name] = loaded
-            spec.loader.exec_module(loaded)
-        return sys.modules[name]
+        return importlib.import_module(f"studies.{study}.{module}")
 
     return load

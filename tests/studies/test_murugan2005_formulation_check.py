@@ -1,4 +1,4 @@
-"""Formulation check of Murugan & Ganguli (2005) (studies/murugan_ganguli_2005/formulation_check.py): the printed
+"""Formulation check of Murugan & Ganguli (2005) (studies.murugan_ganguli_2005.formulation_check): the printed
 response surfaces Eqs. (15)-(21) re-optimised, against Table 5, the unconstrained optimum of the text and Table 2.
 
 Published values: S. Murugan and R. Ganguli, J. Aircraft 42(4), 2005 (seed 002), Tables 2 and 5 and the text
@@ -8,7 +8,6 @@ import json
 
 import numpy as np
 import pytest
-
 
 
 @pytest.fixture(scope="module")
@@ -45,8 +44,8 @@ def test_coefficient_order_matches_the_printed_polynomials(check):
     """The module's surfaces (QuadraticResponseSurface order) equal Eqs. (15) and (21) written out by hand at
     random coded points, so the term ordering b12, b13, b14, b23, b24, b34 is the printed one."""
     rng = np.random.default_rng(3)
-    vibration = check.published_surfaces("vibration")
-    stability = check.published_surfaces("stability")
+    vibration = check.printed_surfaces("vibration")
+    stability = check.printed_surfaces("stability")
     for coded in rng.uniform(-2.0, 2.0, (5, 4)):
         assert vibration["J_v"](vibration["J_v"].physical(coded)) == pytest.approx(eq15_by_hand(*coded), abs=1e-13)
         assert stability["J_d2"](stability["J_d2"].physical(coded)) == pytest.approx(eq21_by_hand(*coded), abs=1e-13)
@@ -61,7 +60,7 @@ def test_unconstrained_optimum_is_the_published_vertex(stability):
     assert result["comparison"]["all_match"]
     assert result["rs_values"]["J_s"] == pytest.approx(1.2401, abs=1e-10)
     assert result["rs_percent_change"]["J_s"] == pytest.approx(100 * (1.2401 / 0.61 - 1), rel=1e-10)
-    assert result["published"]["damping_increase"] == 125.0
+    assert result["published"]["change_percent"]["lag_damping_percent"] == 125.0
 
 
 @pytest.mark.parametrize("label, printed", [("c = 10 %", (0.0081, 0.0335, 0.0050, 1.1728)),
@@ -152,10 +151,9 @@ def test_eq15_at_the_table_2_optimum_is_negative_and_indefinite(check):
     (lambda m: m.optimise_stability(0.05, constrained_responses=("J_s",)), "constrained_responses"),
     (lambda m: m.optimise_stability(0.05, num_starts=0), "num_starts"),
     (lambda m: m.optimise_stability(0.05, seed=-1), "seed"),
-    (lambda m: m.published_surfaces("hover"), "space: expected one of"),
-    (lambda m: m.published_surfaces("stability", gj_half_range=0.0), "gj_half_range"),
+    (lambda m: m.printed_surfaces("hover"), "unknown design space 'hover'"),
+    (lambda m: m.printed_surfaces("stability", gj_half_range=0.0), "gj_half_range"),
     (lambda m: m.minimise_vibration_surface(0.0), "bound"),
-    (lambda m: m.coded_hessian("vibration", "J_s"), "no printed surface"),
 ])
 def test_bad_input_is_a_clear_error(check, call, match):
     with pytest.raises(ValueError, match=match):

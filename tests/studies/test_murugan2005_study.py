@@ -1,4 +1,4 @@
-"""The seed 002 study end to end (studies/murugan_ganguli_2005/run.py, quick version): outputs, and
+"""The seed 002 study end to end (studies.murugan_ganguli_2005.run, quick version): outputs, and
 the paper's trends (Murugan & Ganguli, J. Aircraft 42(4), 2005): vibration index reduced at the
 optimum (text: about 15 %), lag damping increased, more as the allowance c grows (Table 5), blade
 frequencies of the paper's designs as in Table 3, box beams matching their targets (Eq. 23)."""

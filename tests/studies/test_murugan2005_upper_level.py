@@ -1,4 +1,4 @@
-"""Upper level of Murugan & Ganguli (2005) (studies/murugan_ganguli_2005/upper_level.py): the
+"""Upper level of Murugan & Ganguli (2005) (studies.murugan_ganguli_2005.upper_level): the
 coded design spaces against the paper's printed transformations and optima, the load indices
 (Eqs. 7-9) against hand computations, the analysis against Table 3 and the baseline damping, the
 paper's trends at its own optima, the response-surface optimizers on the paper's printed
@@ -9,9 +9,7 @@ Published values: Murugan & Ganguli, J. Aircraft 42(4), 2005, Tables 1-5 and Eqs
 full-discretisation reproduction is marked slow.
 """
 
-import importlib.util
 import json
-import sys
 import warnings
 from pathlib import Path
 
@@ -22,37 +20,20 @@ import pytest
 from mdo_rotor.components.structures.uniform_blade_comp import UniformBladeComp
 from mdo_rotor.components.surrogates.recorded_cases import SkippedCaseWarning
 from mdo_rotor.optimization.doe import central_composite_design
-
-MODULE = Path(__file__).resolve().parents[2] / "studies" / "murugan_ganguli_2005" / "upper_level.py"
-spec = importlib.util.spec_from_file_location("murugan2005_upper_level", MODULE)
-ul = importlib.util.module_from_spec(spec)
-sys.modules[spec.name] = ul             # dataclasses resolve their module's annotations through sys.modules
-spec.loader.exec_module(ul)
+from studies.murugan_ganguli_2005 import paper
+from studies.murugan_ganguli_2005 import upper_level as ul
 
 TABLE_1 = (0.0108, 0.0268, 0.00615, 1.0)
-# Printed response surfaces (coded), order b0, b1..b4, b12, b13, b14, b23, b24, b34, b11..b44.
-EQ_15_J_V = [0.2094, -0.2498, 0.1526, -0.0912, -0.3304, -0.2595, 0.1511, 0.3460, -0.2440, -0.2447, 0.1750,
-             0.0858, 0.0766, 0.0880, 0.0904]
-EQ_16_J_D1 = [3.2547, -0.3910, 0.8935, -0.2026, -0.2714, -0.3762, 0.1918, 0.3481, -0.0985, -0.5074, 0.3270,
-              0.0821, 0.2508, 0.0525, 0.0721]
-EQ_17_J_D2 = [0.8693, -0.0167, 0.1581, -0.0769, -0.1277, -0.1759, 0.1597, 0.2023, -0.1428, -0.2319, 0.0743,
-              0.0287, 0.0302, 0.0218, 0.0244]
-EQ_18_J_S = [0.61, -0.0983, 0.125, -0.0442, -0.1858, -0.0013, 0.0163, 0.045, -0.035, -0.0337, 0.0338, 0.0092,
-             0.0079, 0.0117, -0.0171]
-EQ_19_J_V = [0.0713, -0.0183, -0.0173, -0.0201, -0.0367, 0.0342, 0.0359, 0.0037, 0.0207, 0.0073, -0.0104, 0.0027,
-             0.008, 0.0122, 0.0267]
-EQ_20_J_D1 = [1.4804, -0.1749, 1.0696, 0.0207, -1.5929, -0.0791, -0.0039, 0.0907, 0.0420, -0.9361, -0.0238,
-              0.0458, 0.2243, 0.0624, 0.7696]
-EQ_21_J_D2 = [0.6657, -0.0568, -0.0159, 0.0004, 0.0031, 0.0184, 0.0233, 0.0096, -0.0018, 0.0515, 0.0114, -0.0002,
-              0.0048, -0.0065, -0.0422]
+# Table 3 (type, per rev, mode number), from the study's data file
+TABLE_3 = {design: [(m["type"], m["per_rev"], m["mode"]) for m in modes]
+           for design, modes in paper.PUBLISHED["frequencies"].items()}
 
 
 def printed_surfaces(space):
-    """The paper's surfaces in the layout of fit_surfaces."""
-    coefficients = {"vibration": {"J_v": EQ_15_J_V, "J_d1": EQ_16_J_D1, "J_d2": EQ_17_J_D2},
-                    "stability": {"lag_damping_percent": EQ_18_J_S, "J_v": EQ_19_J_V, "J_d1": EQ_20_J_D1,
-                                  "J_d2": EQ_21_J_D2}}[space]
-    return {"space": space, "surfaces": {name: {"coefficients": c} for name, c in coefficients.items()}}
+    """The paper's surfaces (Eqs. 15-21, from the study's data file) in the layout of fit_surfaces."""
+    names = {"J_s": "lag_damping_percent"}
+    return {"space": space, "surfaces": {names.get(name, name): {"coefficients": entry["coefficients"]}
+                                         for name, entry in paper.PUBLISHED["surfaces"][space].items()}}
 
 
 # -- design spaces ----------------------------------------------------------------------------
@@ -83,7 +64,7 @@ def test_table_2_and_5_designs_from_their_coded_vertices():
     vertex = ul.coded_to_physical("stability", [-1, 1, -1, -1])
     assert [round(v, 4) for v in vertex.values()] == [0.0081, 0.0335, 0.0046, 0.75]
     for label in ("stability_c05", "stability_c10", "stability_c15", "stability_c20", "stability_c25"):
-        coded = ul.physical_to_coded("stability", ul.PAPER_OPTIMA[label]["design"])
+        coded = ul.physical_to_coded("stability", paper.printed_design(label))
         assert coded[:2] == pytest.approx([-1.0, 1.0], abs=0.02)       # 4-digit rounding of EI_y, EI_z
         assert -1.0 < coded[2] < -0.5 and 0.5 < coded[3] < 0.75
 
@@ -127,9 +108,9 @@ def baseline():
 
 @pytest.fixture(scope="module")
 def paper_optima():
-    return {label: ul.verify(entry["design"] if label != "stability_unconstrained"
+    return {label: ul.verify(paper.printed_design(label) if label != "stability_unconstrained"
                              else list(ul.coded_to_physical("stability", [-1, 1, -1, -1]).values()), quick=True)
-            for label, entry in ul.PAPER_OPTIMA.items()}
+            for label in paper.OPTIMA}
 
 
 def test_analysis_indices_use_the_nrev_amplitudes():
@@ -174,7 +155,7 @@ def test_baseline_frequencies_are_table_3(baseline):
     """Table 3 reference: lag 0.744 (1), flap 1.146 (2), flap 3.512 (3), torsion 4.551 (5), within
     1 % (the blade clamped at 0.02R, k_m/R = 0.0283: digest 2.2)."""
     assert baseline["success"]
-    frequency_check(baseline["modes"], ul.PAPER_FREQUENCIES["baseline"], 0.01)
+    frequency_check(baseline["modes"], TABLE_3["baseline"], 0.01)
 
 
 def test_baseline_first_lag_damping_near_the_papers(baseline):
@@ -191,7 +172,7 @@ def test_vibration_optimum_frequencies_are_table_3(paper_optima):
     """Table 3 at the optimum: lag 0.579 (1), flap 1.105 (2), flap 3.097 (3), torsion 3.223 (4),
     within 1.5 % (the torsion with the polar inertia scaled with the mass is 1.1 % high: digest
     2.2)."""
-    frequency_check(paper_optima["vibration"]["modes"], ul.PAPER_FREQUENCIES["vibration"], 0.015)
+    frequency_check(paper_optima["vibration"]["modes"], TABLE_3["vibration_optimum"], 0.015)
 
 
 @pytest.mark.xfail(strict=True, reason="not reproduced: this analysis gives J_v about 7 times the baseline at the "
@@ -231,7 +212,7 @@ def test_table_5_designs_trade_root_loads_for_damping(paper_optima):
 def test_robustness_perturbs_each_variable_by_3_percent():
     """Table 4's perturbed values about the Table 2 optimum: 0.0064/0.0060, 0.0138/0.0130,
     0.0034/0.0032, 1.132/1.066 (its mass values are 3 % of 1.0990; Table 2 prints 1.0999)."""
-    result = ul.robustness(ul.PAPER_OPTIMA["vibration"]["design"], quick=True)
+    result = ul.robustness(paper.printed_design("vibration"), quick=True)
     printed = {"EI_flap_nd": (0.0064, 0.0060), "EI_lag_nd": (0.0138, 0.0130), "GJ_nd": (0.0034, 0.0032),
                "mass_nd": (1.132, 1.066)}
     for row in result["rows"]:
@@ -254,11 +235,11 @@ def test_stability_optima_of_the_printed_surfaces_are_table_5():
     assert free["rs_prediction"]["lag_damping_percent"] == pytest.approx(1.2401, abs=5e-5)   # digest 8.1
     for c in (10, 15, 20, 25):
         result = ul.optimize_stability(surfaces, c / 100, verify_optimum=False)
-        paper = ul.PAPER_OPTIMA[f"stability_c{c}"]["design"]
+        published = paper.printed_design(f"stability_c{c}")
         design = list(result["design"].values())
         assert result["feasible"]
         assert [round(v, 4) for v in design[:2]] == [0.0081, 0.0335]
-        assert design[2] == pytest.approx(paper[2], abs=5e-5) and design[3] == pytest.approx(paper[3], abs=2e-4)
+        assert design[2] == pytest.approx(published[2], abs=5e-5) and design[3] == pytest.approx(published[3], abs=2e-4)
 
 
 def test_vibration_optimum_of_the_printed_surfaces_is_negative():
@@ -359,7 +340,7 @@ def test_full_upper_level_runs_every_case(upper_level):
     assert [o["c"] for o in upper_level["stability_optima"]] == [None, 0.05, 0.10, 0.15, 0.20, 0.25]
     assert all(o["feasible"] and o["verified"]["success"] for o in optima)
     assert len(upper_level["robustness"]["rows"]) == 4
-    frequency_check(upper_level["frequencies"]["baseline"], ul.PAPER_FREQUENCIES["baseline"], 0.01)
+    frequency_check(upper_level["frequencies"]["baseline"], TABLE_3["baseline"], 0.01)
 
 
 @pytest.mark.slow

@@ -18,23 +18,21 @@ Box masses follow from the geometry and Table 6 densities and must agree within 
 """
 
 import itertools
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 from scipy.optimize import minimize
 
 from mdo_rotor.components.structures import laminate, sections
 from mdo_rotor.specs import load
+from studies.murugan_ganguli_2005.paper import BOX_BEAM_TABLES
 
 INCH = 0.0254
 PLY = 0.005 * INCH
 REFERENCE = load("murugan2005_rotor").reference_scales()["stiffness"]      # m0 Omega^2 R^4, Table 1
 # Tables 7-10, from the study's data file: targets and material -> (breadth in, height in,
 # theta1..theta7 deg, box mass kg/m)
-TABLES = yaml.safe_load((Path(__file__).resolve().parents[3] / "studies" / "murugan_ganguli_2005"
-                         / "published_tables.yaml").read_text(encoding="utf-8"))["tables"]
+TABLES = BOX_BEAM_TABLES
 TARGETS = {n: tuple(table["target"][k] for k in ("EI_flap", "EI_lag", "GJ")) for n, table in TABLES.items()}
 BOUNDS = {"graphite_epoxy": ((4, 5), (2, 3)), "boron_epoxy": ((3, 5), (2, 3)), "s_glass_epoxy": ((5, 7), (3, 4))}
 DESIGNS = {n: {material: (d["width_in"], d["height_in"], tuple(d["theta"]), d["box_mass"])

@@ -14,27 +14,13 @@ from mdo_rotor.components.surrogates.response_surface import (QuadraticResponseS
 from mdo_rotor.components.surrogates.response_surface_comp import ResponseSurfaceComp
 from mdo_rotor.optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from mdo_rotor.utils.testing import check_partials
+from studies.murugan_ganguli_2005.paper import PUBLISHED
 
-# Murugan & Ganguli (2005), Eqs. (15)-(21), coefficients in the order of the equations
-# [b0, b1, b2, b3, b4, b12, b13, b14, b23, b24, b34, b11, b22, b33, b44]; x1..x4 = EI_y, EI_z, GJ, m.
-SEED_VIBRATION_SPACE = {
-    "J_v": [0.2094, -0.2498, 0.1526, -0.0912, -0.3304, -0.2595, 0.1511, 0.3460, -0.2440, -0.2447, 0.1750,
-            0.0858, 0.0766, 0.0880, 0.0904],                                                       # Eq. (15)
-    "J_d1": [3.2547, -0.3910, 0.8935, -0.2026, -0.2714, -0.3762, 0.1918, 0.3481, -0.0985, -0.5074, 0.3270,
-             0.0821, 0.2508, 0.0525, 0.0721],                                                      # Eq. (16)
-    "J_d2": [0.8693, -0.0167, 0.1581, -0.0769, -0.1277, -0.1759, 0.1597, 0.2023, -0.1428, -0.2319, 0.0743,
-             0.0287, 0.0302, 0.0218, 0.0244],                                                      # Eq. (17)
-}
-SEED_STABILITY_SPACE = {
-    "J_s": [0.61, -0.0983, 0.125, -0.0442, -0.1858, -0.0013, 0.0163, 0.045, -0.035, -0.0337, 0.0338, 0.0092,
-            0.0079, 0.0117, -0.0171],                                                              # Eq. (18)
-    "J_v": [0.0713, -0.0183, -0.0173, -0.0201, -0.0367, 0.0342, 0.0359, 0.0037, 0.0207, 0.0073, -0.0104, 0.0027,
-            0.008, 0.0122, 0.0267],                                                                # Eq. (19)
-    "J_d1": [1.4804, -0.1749, 1.0696, 0.0207, -1.5929, -0.0791, -0.0039, 0.0907, 0.0420, -0.9361, -0.0238,
-             0.0458, 0.2243, 0.0624, 0.7696],                                                      # Eq. (20)
-    "J_d2": [0.6657, -0.0568, -0.0159, 0.0004, 0.0031, 0.0184, 0.0233, 0.0096, -0.0018, 0.0515, 0.0114,
-             -0.0002, 0.0048, -0.0065, -0.0422],                                                   # Eq. (21)
-}
+# Murugan & Ganguli (2005), Eqs. (15)-(21), from the study's data file: coefficients in the order of the
+# equations [b0, b1, b2, b3, b4, b12, b13, b14, b23, b24, b34, b11, b22, b33, b44]; x1..x4 = EI_y, EI_z, GJ, m.
+SEED_VIBRATION_SPACE, SEED_STABILITY_SPACE = (
+    {name: entry["coefficients"] for name, entry in PUBLISHED["surfaces"][space].items()}
+    for space in ("vibration", "stability"))
 SEED_NAMES = ["EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd"]
 SEED_BASELINE = np.array([0.0108, 0.0268, 0.00615, 1.0])                   # Table 1
 # Coding of the seed (text after Eq. 17; digest 002 section 1.5): +-25 % of each stiffness (GJ: 0.0015375, the

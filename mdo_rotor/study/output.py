@@ -22,6 +22,7 @@ import json
 import os
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -111,6 +112,30 @@ class StudyOutput:
             write_json_atomically(self.results_path, {"status": "interrupted", "reason": reason, **self.partial,
                                                       "wall_seconds": time.perf_counter() - self.started})
         return False
+
+
+class Timings(dict):
+    """Wall times (s) of a study's steps by label, in the order they ran (a dict, so it goes into
+    ``results.json`` as it is)::
+
+        seconds = Timings()
+        with seconds.timing("upper level"):
+            ...
+        doe = seconds.measure("vibration_doe", run_doe, "vibration")
+    """
+
+    @contextmanager
+    def timing(self, label: str):
+        started = time.perf_counter()
+        try:
+            yield
+        finally:
+            self[label] = time.perf_counter() - started
+
+    def measure(self, label: str, function, *args, **kwargs):
+        """``function(*args, **kwargs)``, timed under ``label``."""
+        with self.timing(label):
+            return function(*args, **kwargs)
 
 
 def study_output(folder: Path) -> StudyOutput:

@@ -1,0 +1,82 @@
+"""Our numbers beside the source's: Markdown tables and agreement with printed digits.
+
+A study's report puts every published table beside ours. :func:`markdown_table` writes any
+table; :func:`comparison_table` the standard "quantity / ours / paper / difference / reason"
+layout; :func:`printed_agreement` tells whether a found design rounds to the digits a paper
+printed (``"0.0050"`` has four decimals: a match is within half a unit of the fourth).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def number(value, digits: int = 2, signed: bool = False) -> str:
+    """``value`` with ``digits`` decimals (``+`` shown when ``signed``); ``-`` for None or NaN."""
+    if value is None or (isinstance(value, float) and not np.isfinite(value)):
+        return "-"
+    return f"{value:+.{digits}f}" if signed else f"{value:.{digits}f}"
+
+
+def markdown_table(header, rows) -> list:
+    """Lines of a Markdown table: ``header`` (column titles) and ``rows`` (sequences of cells,
+    formatted with ``str``)."""
+    header = list(header)
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        cells = [str(cell) for cell in row]
+        if len(cells) != len(header):
+            raise ValueError(f"a table row has {len(cells)} cells for {len(header)} columns: {cells}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """One row of a side-by-side table: ``ours`` and ``paper`` (numbers, None when missing, or
+    preformatted strings) and the ``reason`` for a difference."""
+
+    quantity: str
+    ours: object
+    paper: object
+    reason: str = ""
+    digits: int = 2
+
+    def cells(self) -> list:
+        both = all(isinstance(v, int | float) and not isinstance(v, bool) for v in (self.ours, self.paper))
+        difference = number(self.ours - self.paper, self.digits, signed=True) if both else "-"
+        shown = [v if isinstance(v, str) else number(v, self.digits) for v in (self.ours, self.paper)]
+        return [self.quantity, *shown, difference, self.reason]
+
+
+def comparison_table(rows) -> list:
+    """Markdown lines of :class:`Comparison` rows: quantity, ours, paper, difference, reason."""
+    return markdown_table(("quantity", "ours", "paper", "difference", "reason for the difference"),
+                          (row.cells() for row in rows))
+
+
+def printed_digits(values) -> tuple[np.ndarray, list[int]]:
+    """Values and numbers of printed decimals of printed strings such as ``"0.0050"``."""
+    return (np.array([float(v) for v in values]), [len(v.split(".")[1]) if "." in v else 0 for v in values])
+
+
+def printed_agreement(found, printed, names) -> dict:
+    """Compare values ``found`` with printed strings ``printed`` (one per name of ``names``).
+
+    Per name: ``found``, ``rounded`` (to the printed decimals), ``printed``, ``decimals``,
+    ``printed_units_off`` (``found - printed`` in units of the last printed digit), ``matches``
+    (rounds to the printed value) and ``within_one_unit`` (the rounded value is at most one unit
+    of the last digit away); and ``all_match``, ``all_within_one_unit``."""
+    values, decimals = printed_digits(printed)
+    rows = {}
+    for name, value, target, digits in zip(names, np.asarray(found, dtype=float), values, decimals):
+        unit = 10.0 ** -digits
+        rounded = round(float(value), digits)
+        rows[name] = {"found": float(value), "rounded": rounded, "printed": float(target), "decimals": digits,
+                      "printed_units_off": float((value - target) / unit),
+                      "matches": bool(abs(rounded - target) < 0.5 * unit),
+                      "within_one_unit": bool(abs(rounded - target) < 1.5 * unit)}
+    return {"variables": rows, "all_match": all(row["matches"] for row in rows.values()),
+            "all_within_one_unit": all(row["within_one_unit"] for row in rows.values())}
