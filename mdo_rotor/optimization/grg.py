@@ -34,48 +34,32 @@ tolerances and the penalty weight are the user's scales.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
-import openmdao.api as om
-import scipy.linalg
-from openmdao.core.driver import Driver, RecordingDebugging
 
+from .driver_core import DriverCore, bound_array
 from .feasibility import infeasibility_message
+from .grg_inequalities import InequalityHandling
+from .grg_options import declare_grg_options
+from .grg_kernels import (
+    Entry,
+    Point,
+    RestorationFailure,
+    clipped_step,
+    conditioning,
+    free_directions,
+    history_table,
+    minimum_norm_restoration,
+    newton_restoration,
+    parabola_vertex,
+    pivoted_partition,
+    reduced_gradient,
+    span,
+    spans,
+    with_slack_rows,
+)
 
 
-@dataclass
-class _Entry:
-    """One scalar design variable (an entry of a possibly vector design variable) or a slack."""
-    name: str
-    index: int
-    lower: float
-    upper: float
-    slack_of: int | None = None      # the inequality row of a slack variable
-
-    @property
-    def label(self) -> str:
-        if self.slack_of is not None:
-            return f"slack[{self.slack_of}]"
-        return self.name if self.index < 0 else f"{self.name}[{self.index}]"
-
-
-@dataclass
-class _Point:
-    """A trimmed point: all variables (design entries then slacks), objective, equality
-    residuals, inequality values (scaled) and the objective with the penalty."""
-    x: np.ndarray
-    objective: float
-    residual: np.ndarray
-    inequality: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    merit: float = 0.0
-
-
-class RestorationFailure(Exception):
-    """Newton-Raphson could not restore the dependent variables (the trim failed)."""
-
-
-class GRGDriver(Driver):
+class GRGDriver(InequalityHandling, DriverCore):
     """Generalized reduced gradient driver with feasible iterates (Schank 2008, ch. 3).
 
     Options (see ``_declare_options``): the partition (``dependent``: design-variable names or
@@ -110,52 +94,7 @@ class GRGDriver(Driver):
         self.message = ""
 
     def _declare_options(self):
-        declare = self.options.declare
-        declare("dependent", default=None, allow_none=True,
-                desc="dependent design variables: names or (name, index) pairs, one per equality (and slack); "
-                     "None: chosen automatically")
-        declare("inequality", default="penalty", values=("penalty", "slack"),
-                desc="inequality constraints by exterior penalty (Eq. 3.15) or slack variables (Eq. 3.13)")
-        declare("penalty", types=float, default=10.0, lower=0.0, desc="initial penalty weight r_p")
-        declare("penalty_growth", types=float, default=10.0, lower=1.0, desc="r_p factor per continuation")
-        declare("penalty_increases", types=int, default=6, lower=0, desc="continuations of r_p at most")
-        declare("slack_restoration", types=bool, default=True,
-                desc="penalty: when two successive r_p leave the same inequalities violated, or after the last "
-                     "continuation, give those slack variables (g + s = 0, s >= 0) and iterate on")
-        declare("radius", types=dict, default={},
-                desc="radius of convergence per independent design variable (its units; scalar or per entry); "
-                     "default: a fifth of its span")
-        declare("step", types=float, default=0.1, lower=1e-12,
-                desc="line-search step of the leading variable, as a fraction of its span")
-        declare("max_step_cuts", types=int, default=4, lower=0,
-                desc="restoration failures (each halving the step) before a line search ends")
-        declare("max_line_steps", types=int, default=50, lower=1, desc="finite steps per line search at most")
-        declare("refine", types=bool, default=True,
-                desc="try the minimum of a parabola through the bracketing steps of a line search")
-        declare("gradient", default="totals", values=("totals", "fd"),
-                desc="gradients: the model's total derivatives, or forward differences by the driver")
-        declare("fd_step", types=float, default=1e-6, lower=0.0,
-                desc="relative forward-difference step with gradient='fd' (of max(|x|, span))")
-        declare("newton_maxiter", types=int, default=20, lower=1, desc="restoration Newton iterations")
-        declare("jacobian_reuse", types=int, default=1, lower=1,
-                desc="restoration Newton iterations per Jacobian J_D")
-        declare("feasibility_tol", types=float, default=1e-8, lower=0.0,
-                desc="largest scaled constraint violation: equality residual of every trimmed point, "
-                     "inequality excess of a successful result")
-        declare("gradient_tol", types=float, default=1e-6, lower=0.0,
-                desc="stop when every span-scaled reduced-gradient component is below this (objective units)")
-        declare("step_tol", types=float, default=1e-8, lower=0.0,
-                desc="stop when the accepted step is below this fraction of every span")
-        declare("objective_tol", types=float, default=1e-8, lower=0.0,
-                desc="stop when the scaled objective changes less than this between iterations")
-        declare("maxiter", types=int, default=100, lower=1, desc="outer iterations (line searches)")
-        declare("repartition_ratio", types=float, default=0.1, lower=0.0, upper=1.0,
-                desc="automatic partition: swap variables when the smallest singular value of the span-scaled "
-                     "J_D falls below this fraction of the best available partition's")
-        declare("phase_one", types=bool, default=True,
-                desc="when the dependents alone cannot restore the start, first reach the equalities with all "
-                     "variables")
-        declare("disp", types=bool, default=False, desc="print one line per iteration")
+        declare_grg_options(self.options)
 
     def _get_name(self):
         return "GRG"
@@ -169,57 +108,26 @@ class GRGDriver(Driver):
             if meta.get("discrete"):
                 raise ValueError(f"{self.msginfo}: design variable '{name}' is discrete; GRG needs continuous ones")
             size = meta["size"]
-            lower = np.broadcast_to(_finite_or(meta["lower"], -np.inf), (size,))
-            upper = np.broadcast_to(_finite_or(meta["upper"], np.inf), (size,))
+            lower, upper = bound_array(meta["lower"], size, -np.inf), bound_array(meta["upper"], size, np.inf)
             for k in range(size):
-                self._entries.append(_Entry(name, k if size > 1 else -1, float(lower[k]), float(upper[k])))
+                self._entries.append(Entry(name, k if size > 1 else -1, float(lower[k]), float(upper[k])))
         self._scale_setup()
-        self._equalities, self._inequalities = [], []        # (name, index, kind, scaled bound)
-        for name, meta in self._cons.items():
-            size = meta["size"]
-            scaled = lambda bound: (np.broadcast_to(bound, (size,)) + self._con_adder[name]) * self._con_scaler[name]
-            if meta["equals"] is not None:
-                target = scaled(meta["equals"])
-                self._equalities += [(name, k, "equals", float(target[k])) for k in range(size)]
-                continue
-            for kind in ("upper", "lower"):
-                if meta[kind] is None:
-                    continue
-                physical = np.broadcast_to(meta[kind], (size,))
-                bound = scaled(meta[kind])
-                self._inequalities += [(name, k, kind, float(bound[k])) for k in range(size)
-                                       if abs(physical[k]) < 1e29]
+        self._rows = self._constraint_rows()
+        entries = [(name, k) for name, meta in self._cons.items() for k in range(meta["size"])]
+        described = [(*entries[i], label.rsplit(" ", 1)[1], float(bound))          # (name, index, kind, scaled bound)
+                     for i, bound, label in zip(self._rows.index, self._rows.bound, self._rows.labels)]
+        self._inequalities, self._equalities = described[: self._rows.n_inequality], described[self._rows.n_inequality:]
         self._n_design = len(self._entries)
         self._use_slacks(range(len(self._inequalities)) if self.options["inequality"] == "slack" else [])
 
-    def _use_slacks(self, rows):
-        """Give the inequalities ``rows`` slack variables (entries after the design entries): their
-        equalities ``g + s = 0`` join the constraints, the others stay in the penalty."""
-        self._slacked = np.array(sorted(rows), dtype=int)
-        self._penalized = np.ones(len(self._inequalities), dtype=bool)
-        self._penalized[self._slacked] = False
-        self._entries = self._entries[: self._n_design] + [_Entry("slack", int(j), 0.0, np.inf, slack_of=int(j))
-                                                           for j in self._slacked]
-
-    def _slack_start(self, x, inequality):
-        """``x`` with each slack at its inequality's margin ``max(-g, 0)``."""
-        x = np.concatenate([x[: self._n_design], np.maximum(-inequality[self._slacked], 0.0)])
-        return x
-
     def _scale_setup(self):
-        """Scalers of the responses (scaled = (physical + adder) * scaler) and of the design
-        variables, to move between the driver's scaled units and the physical ones."""
+        """Scalers of the design variables (scaled = (physical + adder) * scaler), to take the
+        driver-scaled total derivatives per physical variable."""
         def scaler(meta):
             value = meta.get("total_scaler", meta.get("scaler"))
             return np.ones(meta["size"]) if value is None else np.broadcast_to(value, (meta["size"],)).astype(float)
 
-        def adder(meta):
-            value = meta.get("total_adder", meta.get("adder"))
-            return np.zeros(meta["size"]) if value is None else np.broadcast_to(value, (meta["size"],)).astype(float)
-
         self._dv_scaler = {name: scaler(meta) for name, meta in self._designvars.items()}
-        self._con_scaler = {name: scaler(meta) for name, meta in self._cons.items()}
-        self._con_adder = {name: adder(meta) for name, meta in self._cons.items()}
 
     # -- model access ---------------------------------------------------------------------------
 
@@ -247,19 +155,17 @@ class GRGDriver(Driver):
         """Run the model at ``x`` (design entries and slacks): objective (scaled), equality
         residuals (scaled, slack equalities included) and inequality values ``g <= 0`` (scaled)."""
         self._set_x(x[: len(self._design_entries)])
-        try:
-            self._run_solve_nonlinear()
-        except om.AnalysisError as failure:
-            raise RestorationFailure(f"model evaluation failed: {failure}") from None
-        objective = float(np.atleast_1d(next(iter(self.get_objective_values().values())))[0])
-        cons = self.get_constraint_values()
-        residual = [float(np.atleast_1d(cons[name])[k]) - target for name, k, _, target in self._equalities]
-        inequality = np.array([_violation_form(float(np.atleast_1d(cons[name])[k]), kind, bound)
-                               for name, k, kind, bound in self._inequalities])
+        with self._model_case(self._get_name(), record=False) as case:
+            pass
+        if not case.success:
+            raise RestorationFailure(f"model evaluation failed: {case.error}")
+        objective = self._objective_value()
+        rows = self._rows.of(self._flat_constraints())
+        inequality, residual = rows[: self._rows.n_inequality], list(rows[self._rows.n_inequality:])
         if self._slacked.size:
             slacks = x[self._n_design:]
             residual += list(inequality[self._slacked] + slacks)    # g + s = 0 with g <= 0 feasible, s >= 0
-        point = _Point(x.copy(), objective, np.array(residual), inequality)
+        point = Point(x.copy(), objective, np.array(residual), inequality)
         point.merit = objective
         if self.options["inequality"] == "penalty" and inequality.size:
             point.merit += self._penalty * float(np.sum(np.maximum(inequality[self._penalized], 0.0) ** 2))
@@ -300,7 +206,7 @@ class GRGDriver(Driver):
         J = np.zeros((n_rows, len(self._entries)))
         base = np.concatenate([[point.objective], point.residual[: len(self._equalities)], point.inequality])
         for j, e in enumerate(self._design_entries):
-            h = self.options["fd_step"] * max(abs(point.x[j]), _span(e, point.x[j]), 1e-12)
+            h = self.options["fd_step"] * max(abs(point.x[j]), span(e, point.x[j]), 1e-12)
             x = point.x.copy()
             x[j] += h
             shifted = self._evaluate(x)
@@ -312,14 +218,8 @@ class GRGDriver(Driver):
         return self._with_slack_rows(J)
 
     def _with_slack_rows(self, J):
-        """Append the slack equalities' rows (g + s = 0: the inequality rows plus identity in s)."""
-        if not self._slacked.size:
-            return J
-        n_eq = len(self._equalities)
-        ineq = J[1 + n_eq:]
-        slack = ineq[self._slacked].copy()
-        slack[:, self._n_design:] = np.eye(self._slacked.size)
-        return np.vstack([J[: 1 + n_eq], slack, ineq])
+        """Append the slack equalities' rows (:func:`with_slack_rows`)."""
+        return with_slack_rows(J, len(self._equalities), self._slacked, self._n_design)
 
     def _objective_name(self):
         return next(iter(self._objs))
@@ -341,33 +241,12 @@ class GRGDriver(Driver):
         return given if restored == 0 else self._complete_partition(J_h, x, given)
 
     def _complete_partition(self, J_h, x, given):
-        """``given`` dependents and as many more as the equalities need: the columns of the
-        span-scaled Jacobian, projected off the span of the ``given`` ones, that a column-pivoted
-        QR picks first, preferring variables off their bounds and never a slack."""
-        n_h, missing = J_h.shape[0], J_h.shape[0] - given.size
-        spans = np.array([_span(e, x[i]) for i, e in enumerate(self._entries)])
-        scaled = J_h * spans[None, :]
-        design = np.array([e.slack_of is None for e in self._entries])
-        design[given] = False
-        at_bound = np.array([min(x[i] - e.lower, e.upper - x[i]) <= 1e-9 * spans[i] for i, e in enumerate(self._entries)])
-        eligible = design & ~at_bound
-        if eligible.sum() < missing:
-            eligible = design
-        if eligible.sum() < missing:
-            raise RestorationFailure(f"{n_h} equalities (slack equalities included) need {n_h} dependent variables; "
-                                     f"there are {self._n_design} design variables")
-        columns = np.nonzero(eligible)[0]
-        candidates = scaled[:, columns]
-        if given.size:
-            basis, _ = np.linalg.qr(scaled[:, given])
-            candidates = candidates - basis @ (basis.T @ candidates)
-        _, _, pivots = scipy.linalg.qr(candidates, pivoting=True, mode="economic")
-        return np.sort(np.concatenate([given, columns[pivots[:missing]]]))
+        """``given`` dependents and as many more as the equalities need (:func:`pivoted_partition`)."""
+        return pivoted_partition(J_h, x, self._entries, given, self._n_design)
 
     def _conditioning(self, J_h, dependent, x):
         """Smallest singular value of the span-scaled J_D of a partition."""
-        spans = np.array([_span(self._entries[i], x[i]) for i in dependent])
-        return float(np.linalg.svd(J_h[:, dependent] * spans[None, :], compute_uv=False).min())
+        return conditioning(J_h, dependent, self._entries, x)
 
     def _user_partition(self, chosen, n_h):
         labels = {(e.name, max(e.index, 0)): i for i, e in enumerate(self._entries) if e.slack_of is None}
@@ -380,7 +259,8 @@ class GRGDriver(Driver):
                 indices = [index]
             for k in indices:
                 if (name, k) not in labels:
-                    raise ValueError(f"{self.msginfo}: dependent variable {name!r} (index {k}) is not a design variable")
+                    raise ValueError(f"{self.msginfo}: dependent variable {name!r} (index {k}) is not a "
+                                     "design variable")
                 dependent.append(labels[(name, k)])
         if len(dependent) != n_h or len(set(dependent)) != n_h:
             raise ValueError(f"{self.msginfo}: {len(set(dependent))} distinct dependent variables given for {n_h} "
@@ -390,48 +270,15 @@ class GRGDriver(Driver):
     def _restore(self, x, dependent):
         """Newton-Raphson on the dependent entries of ``x`` (Eq. 3.12) until the equalities hold;
         raises RestorationFailure."""
-        n_eq_rows = len(self._equalities) + self._slacked.size
-        x = x.copy()
-        point = self._evaluate(x)
-        J_D = None
-        for iteration in range(self.options["newton_maxiter"]):
-            if n_eq_rows == 0 or np.max(np.abs(point.residual)) <= self.options["feasibility_tol"]:
-                return point
-            if J_D is None or iteration % self.options["jacobian_reuse"] == 0:
-                J_D = self._jacobian(point)[1: 1 + n_eq_rows][:, dependent]
-            try:
-                delta = -np.linalg.solve(J_D, point.residual)
-            except np.linalg.LinAlgError:
-                raise RestorationFailure("singular Jacobian of the equalities in the dependent variables") from None
-            trial = x.copy()
-            trial[dependent] += delta
-            for i in dependent:
-                e = self._entries[i]
-                if not e.lower - 1e-12 <= trial[i] <= e.upper + 1e-12:
-                    raise RestorationFailure(f"dependent variable {e.label} left its bounds ({trial[i]:.6g})")
-            x = trial
-            point = self._evaluate(x)
-        if np.max(np.abs(point.residual)) <= self.options["feasibility_tol"]:
-            return point
-        raise RestorationFailure(f"equalities not restored in {self.options['newton_maxiter']} Newton iterations "
-                                 f"(largest residual {np.max(np.abs(point.residual)):.3g})")
+        return newton_restoration(self._evaluate, self._jacobian, x, dependent, self._entries,
+                                  len(self._equalities) + self._slacked.size, maxiter=self.options["newton_maxiter"],
+                                  jacobian_reuse=self.options["jacobian_reuse"], tol=self.options["feasibility_tol"])
 
     def _phase_one(self, point):
-        """A feasible start when the dependents alone cannot reach one: minimum-norm Newton
-        steps ``dx = -J_h^+ h`` on every design entry (span-scaled, bounds kept)."""
-        x = point.x.copy()
-        lower = np.array([e.lower for e in self._entries])
-        upper = np.array([e.upper for e in self._entries])
-        for _ in range(self.options["newton_maxiter"]):
-            if np.max(np.abs(point.residual), initial=0.0) <= self.options["feasibility_tol"]:
-                return x
-            spans = np.array([_span(e, x[i]) for i, e in enumerate(self._entries)])
-            J_h = self._jacobian(point)[1: 1 + len(point.residual)]
-            step = -spans * (np.linalg.pinv(J_h * spans[None, :]) @ point.residual)
-            x = np.clip(x + step, lower, upper)
-            point = self._evaluate(x)
-        raise RestorationFailure("no feasible starting point (minimum-norm Newton on all variables did not "
-                                 f"converge; largest residual {np.max(np.abs(point.residual)):.3g})")
+        """A feasible start when the dependents alone cannot reach one (minimum-norm Newton on
+        every entry)."""
+        return minimum_norm_restoration(self._evaluate, self._jacobian, point, self._entries,
+                                        maxiter=self.options["newton_maxiter"], tol=self.options["feasibility_tol"])
 
     # -- reduced gradient -----------------------------------------------------------------------------
 
@@ -439,23 +286,15 @@ class GRGDriver(Driver):
         """Reduced gradient of the merit function with respect to the independent entries
         (Eq. 3.11) and the constraint Jacobian of the partition."""
         J = self._jacobian(point)
-        n_eq_rows = len(point.residual)
-        grad = J[0].copy()
-        if self.options["inequality"] == "penalty" and self._inequalities:
-            ineq = J[1 + n_eq_rows:]
-            grad += 2.0 * self._penalty * ((np.maximum(point.inequality, 0.0) * self._penalized) @ ineq)
-        independent = np.setdiff1d(np.arange(len(self._entries)), dependent)
-        if n_eq_rows == 0:
-            return grad[independent], independent, J
-        J_h = J[1: 1 + n_eq_rows]
-        J_D, J_I = J_h[:, dependent], J_h[:, independent]
+        penalized = self.options["inequality"] == "penalty" and self._inequalities
         try:
-            multipliers = np.linalg.solve(J_D.T, grad[dependent])
+            grad, independent = reduced_gradient(J, point, dependent, len(self._entries),
+                                                 self._penalty if penalized else None, self._penalized)
         except np.linalg.LinAlgError:
             names = ", ".join(self._entries[i].label for i in dependent)
             raise RestorationFailure(f"the dependent variables ({names}) do not determine the equalities: "
                                      "J_D is singular") from None
-        return grad[independent] - J_I.T @ multipliers, independent, J
+        return grad, independent, J
 
     def reduced_gradient(self):
         """The reduced gradient (Eq. 3.11) at the model's current design, which must be trimmed:
@@ -520,75 +359,6 @@ class GRGDriver(Driver):
         self.result.exit_status = "FAIL" if failed else "SUCCESS"
         return failed
 
-    def _violated(self, point):
-        """Indices of the inequalities that ``point`` violates by more than ``feasibility_tol``."""
-        return frozenset(int(j) for j in np.nonzero(point.inequality > self.options["feasibility_tol"])[0])
-
-    def _inequality_label(self, j):
-        name, k, kind, _ = self._inequalities[j]
-        size = self._cons[name]["size"]
-        return f"{name}{'' if size == 1 else f'[{k}]'} ({kind})"
-
-    def _continue_penalty(self):
-        """Exterior-penalty continuation (Eq. 3.16): while the last point violates an inequality,
-        ``r_p`` grows by ``penalty_growth`` and the iteration restarts there, at most
-        ``penalty_increases`` times. With ``slack_restoration``, as soon as two successive ``r_p`` leave
-        the same inequalities violated (the active set is found; more continuation would only
-        shrink their ``1/r_p`` excess on an ever worse-conditioned merit), or after the last
-        continuation, those inequalities get slacks. Returns the failure flag."""
-        previous, increases = None, 0
-        while True:
-            violated = self._violated(self._last_point)
-            if not violated:
-                return False
-            if self.options["slack_restoration"] and violated == previous:
-                break
-            if increases == self.options["penalty_increases"]:
-                break
-            self._penalty *= self.options["penalty_growth"]
-            increases += 1
-            previous = violated
-            if self._iterate(self._evaluate(self._last_point.x), self._last_dependent):
-                return True
-        if not self.options["slack_restoration"]:
-            return False                                        # the final check reports the violation
-        return self._restore_inequalities(violated)
-
-    def _restore_inequalities(self, violated):
-        """Slack variables for the ``violated`` inequalities (Eqs. 3.13-3.14; more dependents,
-        chosen as in the automatic partition), a Newton restoration onto them from the last point
-        and the iteration from there. Then the set is updated and the iteration goes on while it
-        changes: an inequality the result violates gets a slack too, and one whose slack ended
-        above ``feasibility_tol`` (inactive there) returns to the penalty, which is zero while it
-        holds; at most ``2 m + 1`` sets for ``m`` inequalities. Returns the failure flag."""
-        tol = self.options["feasibility_tol"]
-        slacked, released = set(), set()
-        for _ in range(2 * len(self._inequalities) + 1):
-            slacked = (slacked - released) | violated
-            self._use_slacks(slacked)
-            labels = ", ".join(self._inequality_label(j) for j in self._slacked)
-            last = self._last_point
-            x = self._slack_start(last.x, last.inequality)
-            try:
-                start = self._evaluate(x)
-                dependent = self._partition(self._jacobian(start)[1: 1 + len(start.residual)], x)
-                point = self._restore(x, dependent)
-            except (RestorationFailure, np.linalg.LinAlgError) as failure:
-                self.message = f"restoration of the inequalities {labels} with slack variables failed: {failure}"
-                return True
-            if np.array_equal(point.x[: self._n_design], last.x[: self._n_design]):
-                self._last_point, self._last_dependent = point, dependent       # only slacks released
-            else:
-                self._accept(point, dependent, delta=last.merit - point.merit)
-            if self._iterate(point, dependent):
-                return True
-            last = self._last_point
-            violated = self._violated(last) - slacked
-            released = {int(j) for j, value in zip(self._slacked, last.x[self._n_design:]) if value > tol}
-            if not violated and not released:
-                break
-        return False
-
     def _iterate(self, point, dependent):
         """Line searches from ``point`` until a termination test holds. Returns the failure flag."""
         previous_gradient, previous_direction = None, None
@@ -607,8 +377,8 @@ class GRGDriver(Driver):
                         self.options["repartition_ratio"] * self._conditioning(J_h, repartition, point.x):
                     dependent, previous_gradient = repartition, None      # J_D near singular: swap variables
                     continue
-            spans = np.array([_span(self._entries[i], point.x[i]) for i in independent])
-            scaled_gradient = grad * spans
+            widths = spans(self._entries, point.x, independent)
+            scaled_gradient = grad * widths
             free = self._free_directions(point.x, independent, scaled_gradient)
             if np.max(np.abs(scaled_gradient[free]), initial=0.0) <= self.options["gradient_tol"]:
                 self.message = "reduced gradient below tolerance"
@@ -625,7 +395,7 @@ class GRGDriver(Driver):
                 if candidate @ scaled_gradient < 0.0:
                     direction = candidate
             previous_gradient, previous_direction = scaled_gradient[free], direction
-            step = self._clipped_step(direction * spans, spans, independent)
+            step = self._clipped_step(direction * widths, widths, independent)
             best = self._line_search(point, dependent, independent, step)
             if best is None:
                 # the step test of the thesis' three: say how far from stationary the point is
@@ -635,7 +405,7 @@ class GRGDriver(Driver):
                                 f"{self.options['gradient_tol']:.3g})")
                 return False
             delta = point.merit - best.merit
-            moved = np.abs(best.x[independent] - point.x[independent]) / spans
+            moved = np.abs(best.x[independent] - point.x[independent]) / widths
             point = best
             self._accept(point, dependent, delta)
             if abs(delta) <= self.options["objective_tol"]:
@@ -647,31 +417,19 @@ class GRGDriver(Driver):
 
     def _free_directions(self, x, independent, scaled_gradient):
         """True for independent entries free to move downhill, False for those held at a bound."""
-        free = np.ones(independent.size, dtype=bool)
-        for k, i in enumerate(independent):
-            e = self._entries[i]
-            tol = 1e-10 * _span(e, x[i])
-            if (x[i] <= e.lower + tol and scaled_gradient[k] > 0.0) or (x[i] >= e.upper - tol and scaled_gradient[k] < 0.0):
-                free[k] = False
-        return free
+        return free_directions(x, independent, scaled_gradient, self._entries)
 
-    def _clipped_step(self, direction, spans, independent):
-        """The finite step: the leading component moves ``step`` of its span, then each component
-        is clipped to its radius of convergence (the thesis' S_rho)."""
-        leading = np.max(np.abs(direction) / spans)
-        if leading == 0.0:
-            return direction
-        step = direction * (self.options["step"] / leading)
-        radius = self._radii(independent, spans)
-        return np.clip(step, -radius, radius)
+    def _clipped_step(self, direction, widths, independent):
+        """The finite step of ``step`` of the leading span, clipped to the radii of convergence."""
+        return clipped_step(direction, widths, self.options["step"], self._radii(independent, widths))
 
-    def _radii(self, independent, spans):
+    def _radii(self, independent, widths):
         radii = []
         for k, i in enumerate(independent):
             e = self._entries[i]
             value = self.options["radius"].get(e.name) if e.slack_of is None else None
             if value is None:
-                radii.append(0.2 * spans[k])
+                radii.append(0.2 * widths[k])
             else:
                 value = np.atleast_1d(np.asarray(value, dtype=float))
                 radii.append(float(value[min(max(e.index, 0), value.size - 1)]))
@@ -688,10 +446,10 @@ class GRGDriver(Driver):
         cuts, position, scale = 0, 0.0, self._line_scale
         lower = np.array([self._entries[i].lower for i in independent])
         upper = np.array([self._entries[i].upper for i in independent])
-        spans = np.array([_span(self._entries[i], point.x[i]) for i in independent])
+        widths = spans(self._entries, point.x, independent)
         improving = 0
         for _ in range(self.options["max_line_steps"]):
-            if np.max(np.abs(scale * step) / spans) < self.options["step_tol"]:
+            if np.max(np.abs(scale * step) / widths) < self.options["step_tol"]:
                 break
             x = best.x.copy()
             target = np.clip(best.x[independent] + scale * step, lower, upper)
@@ -724,16 +482,8 @@ class GRGDriver(Driver):
 
     def _parabola(self, best, trail, origin, dependent, independent, step):
         """Minimum of the parabola through the best step and its neighbours, tried once."""
-        values = np.array([v for _, v in trail])
-        k = int(np.argmin(values))
-        if k == 0 or k == len(trail) - 1:
-            return None
-        (a, fa), (b, fb), (c, fc) = trail[k - 1], trail[k], trail[k + 1]
-        denominator = (b - a) * (fb - fc) - (b - c) * (fb - fa)
-        if denominator == 0.0:
-            return None
-        vertex = b - 0.5 * ((b - a) ** 2 * (fb - fc) - (b - c) ** 2 * (fb - fa)) / denominator
-        if not a < vertex < c or abs(vertex - b) < 1e-3 * abs(c - a):
+        vertex = parabola_vertex(trail)
+        if vertex is None:
             return None
         x = origin.x.copy()
         lower = np.array([self._entries[i].lower for i in independent])
@@ -751,12 +501,15 @@ class GRGDriver(Driver):
         """Record an accepted (trimmed) iterate: the model is re-run there if it is elsewhere."""
         if not np.array_equal(self._current_x()[: len(self._design_entries)], point.x[: len(self._design_entries)]):
             self._set_x(point.x[: len(self._design_entries)])
-        with RecordingDebugging(self._get_name(), self.iter_count, self):
-            self._run_solve_nonlinear()
+        iteration = self.iter_count
+        with self._model_case(self._get_name()) as case:       # recorded; advances iter_count
+            pass
+        if not case.success:
+            raise case.error
         self._last_point, self._last_dependent = point, dependent
-        objective = float(np.atleast_1d(next(iter(self.get_objective_values(driver_scaling=False).values())))[0])
+        objective = self._objective_value(driver_scaling=False)
         dependent_set = set(int(i) for i in dependent)
-        row = {"iteration": self.iter_count, "objective": objective,
+        row = {"iteration": iteration, "objective": objective,
                "independents": {e.label: float(point.x[i]) for i, e in enumerate(self._entries)
                                 if i not in dependent_set},
                "dependents": {self._entries[i].label: float(point.x[i]) for i in dependent},
@@ -767,8 +520,7 @@ class GRGDriver(Driver):
                "max_violation": float(np.max(np.maximum(point.inequality, 0.0), initial=0.0))}
         self.history.append(row)
         if self.options["disp"]:
-            print(f"GRG {self.iter_count:3d}  objective {objective:.8g}  calls {row['function_calls']}")
-        self.iter_count += 1
+            print(f"GRG {iteration:3d}  objective {objective:.8g}  calls {row['function_calls']}")
 
     def _objective_scale(self):
         meta = self._objs[self._objective_name()]
@@ -786,35 +538,6 @@ class GRGDriver(Driver):
     def history_table(self, precision: int = 4) -> str:
         """The iteration history as the thesis prints it (Tables 3-10): iteration, objective,
         independents, dependents, delta, cumulative function calls."""
-        if not self.history:
-            return ""
-        first = self.history[0]
-        columns = ["Iteration", "Objective"] + list(first["independents"]) + list(first["dependents"]) \
-            + ["delta", "Function"]
-        lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
-        for row in self.history:
-            values = {**row["independents"], **row["dependents"]}
-            cells = [str(row["iteration"]), f"{row['objective']:.{precision}f}"]
-            cells += [f"{values.get(name, float('nan')):.{precision}g}" for name in columns[2:-2]]
-            cells += ["" if row["delta"] is None else f"{row['delta']:.{precision}g}", str(row["function_calls"])]
-            lines.append("| " + " | ".join(cells) + " |")
-        return "\n".join(lines)
+        return history_table(self.history, precision)
 
 
-def _violation_form(value, kind, bound):
-    """An inequality as ``g <= 0`` (scaled units)."""
-    return value - bound if kind == "upper" else bound - value
-
-
-def _finite_or(value, default):
-    if value is None:
-        return default
-    value = np.asarray(value, dtype=float)
-    return np.where(np.abs(value) >= 1e29, default, value)
-
-
-def _span(entry, value):
-    """The range of a variable (its bounds' distance; with an open bound, max(|x|, 1))."""
-    if np.isfinite(entry.lower) and np.isfinite(entry.upper):
-        return max(entry.upper - entry.lower, 1e-12)
-    return max(abs(value), 1.0)
