@@ -23,10 +23,24 @@ from mdo_rotor.optimization.laminate_ga import (
 from mdo_rotor.specs import load
 from mdo_rotor.utils.testing import check_partials, run_component
 from studies.murugan_ganguli_2005.paper import BOX_BEAM_TABLES
+from studies.murugan_ganguli_2005.paper import PUBLISHED as SEED002
 
 INCH = 0.0254
-PLY = 0.005 * INCH                      # seed 002: 0.005 in plies, 26 per wall
-WALL = 26 * PLY
+
+
+def seed002_box(material="graphite_epoxy"):
+    """Seed 002's walls and dimension bounds for ``material`` from the study's data file (Eq. 25: 26 plies of
+    0.005 in; breadth x height 4-5 x 2-3 in for graphite/epoxy), as the keyword arguments of
+    ``laminate_design_problem`` and ``run_laminate_design`` in m."""
+    problem = SEED002["box_beam_problem"]
+    width, height = problem["dimension_bounds_in"][material]
+    return {"plies_per_wall": problem["plies_per_wall"], "ply_thickness": problem["ply_thickness_in"] * INCH,
+            "width_bounds": tuple(value * INCH for value in width),
+            "height_bounds": tuple(value * INCH for value in height)}
+
+
+PLY = seed002_box()["ply_thickness"]                             # m, 0.005 in
+WALL = seed002_box()["plies_per_wall"] * PLY                     # m, 26 plies
 
 # The known laminate: Eq. (25) [0, (+-45), 0, 90, (+-45), 0, 0]_s, i.e. three 0/0, two +-45 and one 90/90
 # groups, graphite/epoxy, 4.40 x 2.30 in (inside seed 002's 4-5 x 2-3 in bounds). Its stiffness comes from
@@ -85,7 +99,7 @@ def test_problem_objective_is_eq23_on_a_unidirectional_box():
     exact = unidirectional_box(material, width, height)
     errors = {"EI_flap": 0.1, "EI_lag": -0.2, "GJ": 0.05}
     targets = {name: exact[name] / (1.0 - errors[name]) for name in exact}
-    problem = laminate_design_problem(targets, material)
+    problem = laminate_design_problem(targets, material, **seed002_box())
     problem.setup(force_alloc_complex=True)
     problem.set_val("width", [width])
     problem.set_val("height", [height])
@@ -131,7 +145,7 @@ def test_ga_recovers_a_known_laminate_from_its_own_stiffnesses():
     exact breadth and height (J ~ 1e-3), which the refinement after each run then finds."""
     targets = known_laminate_stiffness()
     design = run_laminate_design(targets, "graphite_epoxy", seed=0, max_gen=30, num_runs=5, refine=True,
-                                 target_mass_per_length=6.46)
+                                 target_mass_per_length=6.46, **seed002_box())
     assert isinstance(design, LaminateDesign)
     assert design.group_counts() == {0.0: 3, 45.0: 2, 90.0: 1}
     assert design.objective < 1e-12
@@ -156,7 +170,7 @@ def test_ga_recovers_a_known_laminate_from_its_own_stiffnesses():
 
 def test_same_seed_same_design_and_history():
     targets = known_laminate_stiffness()
-    settings = {"max_gen": 6, "num_runs": 2}
+    settings = {"max_gen": 6, "num_runs": 2, **seed002_box()}
     state = np.random.get_state()
     first = run_laminate_design(targets, "graphite_epoxy", seed=7, **settings)
     assert np.random.get_state()[1].tolist() == state[1].tolist()        # the global generator is left alone
@@ -173,10 +187,10 @@ def test_run_k_uses_seed_plus_k(monkeypatch):
     the seed option, not the SimpleGADriver_seed environment variable, decides."""
     monkeypatch.setenv("SimpleGADriver_seed", "123")
     targets = known_laminate_stiffness()
-    problem = laminate_design_problem(targets, "graphite_epoxy", seed=11, max_gen=5)
+    problem = laminate_design_problem(targets, "graphite_epoxy", seed=11, max_gen=5, **seed002_box())
     problem.setup()
     problem.run_driver()
-    design = run_laminate_design(targets, "graphite_epoxy", seed=11, max_gen=5, num_runs=1)
+    design = run_laminate_design(targets, "graphite_epoxy", seed=11, max_gen=5, num_runs=1, **seed002_box())
     assert design.ply_choice == tuple(problem.get_val("ply_choice").astype(int))
     assert design.width == problem.get_val("width")[0]
     np.testing.assert_array_equal(design.history[0], problem.driver.generation_best)
@@ -195,7 +209,8 @@ def test_unknown_angle_is_an_error(angles, match):
     with pytest.raises(ValueError, match=match):
         ply_codes(angles)
     with pytest.raises(ValueError, match=match):
-        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", initial_group_angles=angles)
+        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", initial_group_angles=angles,
+                                **seed002_box())
 
 
 @pytest.mark.parametrize("targets, match", [
@@ -207,7 +222,7 @@ def test_unknown_angle_is_an_error(angles, match):
 ])
 def test_non_positive_or_malformed_targets_are_errors(targets, match):
     with pytest.raises(ValueError, match=match):
-        run_laminate_design(targets, "graphite_epoxy", max_gen=1, num_runs=1)
+        run_laminate_design(targets, "graphite_epoxy", max_gen=1, num_runs=1, **seed002_box())
 
 
 def test_non_positive_target_input_is_an_error():
@@ -218,15 +233,16 @@ def test_non_positive_target_input_is_an_error():
 @pytest.mark.parametrize("plies", [25, 24, 2, 0, 26.0])
 def test_wrong_ply_count_per_wall_is_an_error(plies):
     with pytest.raises(ValueError, match="plies_per_wall"):
-        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", plies_per_wall=plies)
+        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy",
+                                **{**seed002_box(), "plies_per_wall": plies})
 
 
 def test_wrong_number_of_groups_is_an_error():
     with pytest.raises(ValueError, match="a 26-ply wall has 6 ply groups, got 5"):
         ply_codes((0, 45, 90, 0, 0), plies_per_wall=26)
     with pytest.raises(ValueError, match="a 14-ply wall has 3 ply groups, got 6"):
-        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", plies_per_wall=14,
-                                initial_group_angles=KNOWN_GROUPS)
+        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", initial_group_angles=KNOWN_GROUPS,
+                                **{**seed002_box(), "plies_per_wall": 14})
 
 
 @pytest.mark.parametrize("options, match", [
@@ -241,15 +257,27 @@ def test_wrong_number_of_groups_is_an_error():
 ])
 def test_bad_bounds_and_ga_settings_are_errors(options, match):
     with pytest.raises(ValueError, match=match):
-        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", **options)
+        laminate_design_problem(known_laminate_stiffness(), "graphite_epoxy", **{**seed002_box(), **options})
 
 
-def test_material_needs_plies_and_default_bounds():
+@pytest.mark.parametrize("name", ["plies_per_wall", "ply_thickness", "width_bounds", "height_bounds"])
+@pytest.mark.parametrize("function", [laminate_design_problem, run_laminate_design])
+def test_missing_wall_or_bounds_setting_is_an_error(function, name):
+    """The walls and the breadth and height bounds are a study's data: the library has no defaults, and
+    leaving one out names it."""
+    settings = {key: value for key, value in seed002_box().items() if key != name}
+    with pytest.raises(ValueError, match=f"^{name}: a required keyword argument"):
+        function(known_laminate_stiffness(), "graphite_epoxy", max_gen=1, **settings)
+
+
+def test_material_needs_plies_and_any_material_takes_given_bounds():
     with pytest.raises(ValueError, match="orthotropic ply material"):
-        laminate_design_problem(known_laminate_stiffness(), "titanium_6al4v")
+        laminate_design_problem(known_laminate_stiffness(), "titanium_6al4v", **seed002_box())
     renamed = dataclasses.replace(load("graphite_epoxy"), name="my_ply")
-    with pytest.raises(ValueError, match="width_bounds: no default bounds"):
-        laminate_design_problem(known_laminate_stiffness(), renamed)
+    problem = laminate_design_problem(known_laminate_stiffness(), renamed, **seed002_box())
+    problem.setup()
+    bounds = problem.model.get_design_vars(use_prom_ivc=True)
+    assert (bounds["width"]["lower"], bounds["width"]["upper"]) == pytest.approx((4.0 * INCH, 5.0 * INCH), rel=1e-15)
 
 
 # --- seed 002 Tables 7-10 (slow) ------------------------------------------------------------------------------
@@ -277,13 +305,13 @@ def test_seed002_tables_7_to_10(table, material):
     stiffness, mass = TABLE_TARGETS[table]
     width, height, thetas, nonstructural = PUBLISHED[table][material]
     design = run_laminate_design(np.array(stiffness) * REFERENCE, material, seed=0, max_gen=30, num_runs=20,
-                                 refine=True, target_mass_per_length=mass * M0)
+                                 refine=True, target_mass_per_length=mass * M0, **seed002_box(material))
     published = {kind: sum(1 for theta in thetas[1:] if theta == kind) for kind in (0.0, 45.0, 90.0)}
     assert design.group_counts() == published
     assert design.width / INCH == pytest.approx(width, abs=0.1)
     assert design.height / INCH == pytest.approx(height, abs=0.1)
     published_design = laminate_design_problem(np.array(stiffness) * REFERENCE, material,
-                                               initial_group_angles=thetas[1:])
+                                               initial_group_angles=thetas[1:], **seed002_box(material))
     published_design.setup()
     published_design.set_val("width", [width * INCH])
     published_design.set_val("height", [height * INCH])

@@ -25,16 +25,25 @@ from scipy.optimize import minimize
 
 from mdo_rotor.components.structures import laminate, sections
 from mdo_rotor.specs import load
-from studies.murugan_ganguli_2005.paper import BOX_BEAM_TABLES
+from studies.murugan_ganguli_2005.paper import BOX_BEAM_TABLES, PUBLISHED
 
 INCH = 0.0254
-PLY = 0.005 * INCH
+
+
+def box_beam_problem():
+    """Eq. (25)'s walls and the breadth and height bounds from the study's data file: plies per wall, ply
+    thickness (m, from 0.005 in) and material -> ((b_low, b_high), (h_low, h_high)) in inches, the unit the
+    designs are searched in here."""
+    problem = PUBLISHED["box_beam_problem"]
+    return problem["plies_per_wall"], problem["ply_thickness_in"] * INCH, problem["dimension_bounds_in"]
+
+
+PLIES, PLY, BOUNDS = box_beam_problem()                                    # 26 plies of 0.005 in per wall
 REFERENCE = load("murugan2005_rotor").reference_scales()["stiffness"]      # m0 Omega^2 R^4, Table 1
 # Tables 7-10, from the study's data file: targets and material -> (breadth in, height in,
 # theta1..theta7 deg, box mass kg/m)
 TABLES = BOX_BEAM_TABLES
 TARGETS = {n: tuple(table["target"][k] for k in ("EI_flap", "EI_lag", "GJ")) for n, table in TABLES.items()}
-BOUNDS = {"graphite_epoxy": ((4, 5), (2, 3)), "boron_epoxy": ((3, 5), (2, 3)), "s_glass_epoxy": ((5, 7), (3, 4))}
 DESIGNS = {n: {material: (d["width_in"], d["height_in"], tuple(d["theta"]), d["box_mass"])
                for material, d in table["materials"].items()} for n, table in TABLES.items()}
 CASES = [(table, material) for table in DESIGNS for material in DESIGNS[table]]
@@ -55,7 +64,7 @@ def nondimensional_stiffness(material, breadth_in, height_in, angle_sets):
     angles = np.radians(np.asarray(angle_sets))[:, None, :].repeat(4, axis=1)
     n = angles.shape[0]
     A = sections.laminate_wall_A(q, angles, np.full(n, PLY))
-    thickness = np.full((n, 4), 26 * PLY)
+    thickness = np.full((n, 4), PLIES * PLY)
     props = sections.box_beam_properties(np.asarray(breadth_in) * INCH, np.asarray(height_in) * INCH,
                                          thickness, A, np.full((n, 4), ply.density))
     return np.stack([props["EI_flap"], props["EI_lag"], props["GJ"]], axis=-1) / REFERENCE, props
