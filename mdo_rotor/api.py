@@ -22,6 +22,7 @@ from .components.surrogates.response_surface_comp import ResponseSurfaceComp
 from .components.surrogates.smt_adapter import SMTSurrogate
 from .components.surrogates.strain_ann import StrainANN, train_strain_ann, validate_strain_ann
 from .components.surrogates.strain_ann_comp import StrainANNComp
+from .components.surrogates.surrogate_comp import SurrogateComp
 from .components.trim.load_index_comp import HubLoadIndexComp
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
@@ -79,7 +80,8 @@ __all__ = [
     "QuadraticResponseSurface", "read_published", "read_recorded_cases", "ResponseSurfaceComp",
     "RotorPerformanceGroup", "RotorSpec", "run_analysis", "run_global_criterion", "run_ks_cycles",
     "run_laminate_design", "run_recorded_doe", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "start_points",
-    "StrainANN", "StrainANNComp", "Study", "study_output", "StudyOutput", "surface_summary", "SurrogateSearch",
-    "TabulatedAirfoil", "TaperedChordComp", "Timings", "train_strain_ann", "TrimmedRotorGroup", "TrimmedVehicleGroup",
-    "TwoCellBladeComp", "TwoCellBoxSection", "UniformBladeComp", "validate_strain_ann", "VehicleSpec", "wall_layup",
+    "StrainANN", "StrainANNComp", "Study", "study_output", "StudyOutput", "surface_summary", "SurrogateComp",
+    "SurrogateSearch", "TabulatedAirfoil", "TaperedChordComp", "Timings", "train_strain_ann", "TrimmedRotorGroup",
+    "TrimmedVehicleGroup", "TwoCellBladeComp", "TwoCellBoxSection", "UniformBladeComp", "validate_strain_ann",
+    "VehicleSpec", "wall_layup",
 ]

@@ -35,6 +35,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .interface import Surrogate
+
 MODELS = ("linear", "interaction", "quadratic")
 UNIT_LEVERAGE = 1.0 - 1e-9
 RANK_TOLERANCE = 1e-10
@@ -131,8 +133,14 @@ def fit_statistics(basis: np.ndarray, y: np.ndarray, coefficients: np.ndarray) -
                          residuals=residuals, leverage=leverage, loo_residuals=loo, unit_leverage_cases=unit)
 
 
-class QuadraticResponseSurface:
+class QuadraticResponseSurface(Surrogate):
     """A fitted or published response surface, Eq. (1), of one scalar response.
+
+    Made from coefficients, not trained: published ones go to this constructor, fitted ones come
+    from :func:`fit_response_surface` (cases in memory) or ``fit_recorded_cases`` (an OpenMDAO
+    case recorder). Besides ``__call__`` and ``gradient`` it has the surrogate interface
+    (:mod:`interface`): ``predict_values(x)`` (n, k) -> (n, 1) and ``predict_derivatives(x, kx)``
+    -> (n, 1), in the physical variables, complex-step safe.
 
     Parameters
     ----------
@@ -188,6 +196,19 @@ class QuadraticResponseSurface:
         return _factor_labels(self.inputs)
 
     @property
+    def num_inputs(self) -> int:
+        """Factors k (every entry of a vector input counts), the columns of the points."""
+        return self.num_factors
+
+    @property
+    def num_outputs(self) -> int:
+        return 1
+
+    @property
+    def surrogate_label(self) -> str:
+        return f"response surface '{self.name}'"
+
+    @property
     def coefficient_names(self) -> list[str]:
         """``b0, b1, ..., b12, b13, ..., b11, b22, ...`` (a comma between indices above 9)."""
         k = self.num_factors
@@ -238,6 +259,16 @@ class QuadraticResponseSurface:
         z = self.coded(x)
         _, linear, quadratic = self._split()
         return (linear + 2.0 * z @ quadratic) / self.half_range
+
+    def predict_values(self, x) -> np.ndarray:
+        """Response (n, 1), in ``units``, at physical points ``x`` (n, k) (interface verb; ``__call__``
+        of the same points). Complex-step safe."""
+        return self(self._interface_points(x))[:, None]
+
+    def predict_derivatives(self, x, kx: int) -> np.ndarray:
+        """``dy/dx_kx`` (n, 1) at physical points ``x`` (n, k): column ``kx`` of ``gradient``."""
+        x, kx = self._interface_points(x), self._input_index(kx)
+        return self.gradient(x)[:, kx:kx + 1]
 
     def hessian(self) -> np.ndarray:
         """``d^2y/dx^2`` (k, k), constant."""

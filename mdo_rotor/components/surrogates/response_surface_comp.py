@@ -1,16 +1,14 @@
 """Response surfaces (:mod:`response_surface`) as an OpenMDAO component that any driver can
-optimise."""
+optimise: a configuration of :class:`~.surrogate_comp.SurrogateComp`."""
 
 from __future__ import annotations
 
-import numpy as np
-import openmdao.api as om
-
 from .recorded_cases import ResponseSurfaceFit
 from .response_surface import QuadraticResponseSurface
+from .surrogate_comp import InputSpec, OutputSpec, SurrogateComp, SurrogateLayout
 
 
-class ResponseSurfaceComp(om.ExplicitComponent):
+class ResponseSurfaceComp(SurrogateComp):
     """Response surfaces, Eq. (1), as an explicit component with analytic partials
     ``dy/dx = (b + 2Bz)/h``.
 
@@ -18,10 +16,11 @@ class ResponseSurfaceComp(om.ExplicitComponent):
     output named by ``surface.name``) or a :class:`ResponseSurfaceFit`. Inputs are the union of the
     surfaces' inputs (a shared input must have one size and units), with the first surface's
     coding centre as default value (the baseline of a CCD) and the surfaces' ``input_units``;
-    outputs are scalars in the surfaces' ``units``.
+    outputs are scalars in the surfaces' ``units``. One point (``vec_size`` 1), dense partials.
     """
 
     def initialize(self):
+        # Replaces SurrogateComp's options: the layout is built from the surfaces.
         self.options.declare("surfaces", recordable=False,
                              desc="dict {output: QuadraticResponseSurface}, list of surfaces, or ResponseSurfaceFit")
 
@@ -39,38 +38,26 @@ class ResponseSurfaceComp(om.ExplicitComponent):
                              "QuadraticResponseSurface, or a ResponseSurfaceFit")
         return surfaces
 
-    def setup(self):
-        self._surfaces = self._named_surfaces()
-        inputs = {}                                   # name -> (size, units, default)
-        for out, surface in self._surfaces.items():
+    def _layout(self) -> SurrogateLayout:
+        surfaces = self._named_surfaces()
+        inputs = {}                                   # name -> InputSpec
+        for out, surface in surfaces.items():
             if not out.isidentifier():
                 raise ValueError(f"{self.msginfo}: output name '{out}' is not a valid variable name; pass "
                                  "surfaces as a dict {output_name: surface}")
             offset = 0
             for name, size in surface.inputs:
                 declared = (size, surface.input_units.get(name))
-                if name in inputs and inputs[name][:2] != declared:
-                    raise ValueError(f"{self.msginfo}: input '{name}' has size/units {inputs[name][:2]} in one "
-                                     f"surface and {declared} in '{out}'")
-                inputs.setdefault(name, (*declared, surface.center[offset:offset + size]))
+                known = (inputs[name].size, inputs[name].units) if name in inputs else declared
+                if known != declared:
+                    raise ValueError(f"{self.msginfo}: input '{name}' has size/units {known} in one surface and "
+                                     f"{declared} in '{out}'")
+                inputs.setdefault(name, InputSpec(size=size, units=declared[1], desc="response surface input",
+                                                  val=surface.center[offset:offset + size].copy()))
                 offset += size
-        for name, (size, units, default) in inputs.items():
-            self.add_input(name, val=default.copy() if size > 1 else default[0], units=units,
-                           desc="response surface input")
-        for out, surface in self._surfaces.items():
-            self.add_output(out, val=0.0, units=surface.units, desc=f"response surface of {surface.name}")
-            self.declare_partials(out, [name for name, _ in surface.inputs])
+        outputs = {out: OutputSpec(inputs=tuple(name for name, _ in surface.inputs), units=surface.units,
+                                   desc=f"response surface of {surface.name}") for out, surface in surfaces.items()}
+        return SurrogateLayout(surfaces, inputs, outputs, vec_size=1, sparse_partials=False)
 
-    def _point(self, inputs, surface):
-        return np.concatenate([np.ravel(inputs[name]) for name, _ in surface.inputs])
 
-    def compute(self, inputs, outputs):
-        for out, surface in self._surfaces.items():
-            outputs[out] = surface(self._point(inputs, surface))
-
-    def compute_partials(self, inputs, partials):
-        for out, surface in self._surfaces.items():
-            gradient, offset = surface.gradient(self._point(inputs, surface)), 0
-            for name, size in surface.inputs:
-                partials[out, name] = gradient[offset:offset + size]
-                offset += size
+__all__ = ["ResponseSurfaceComp"]

@@ -8,6 +8,10 @@ built for one output at a time, and a fresh copy makes a fit independent of earl
 whose training values are all equal is predicted by that constant, without SMT. For kriging-type
 models the prediction variance s^2(x) (seed 003 digest, section 1.3) and its gradient are
 available as well.
+
+:class:`SMTSurrogate` also has the project's surrogate interface (:mod:`interface`, SMT's own
+verbs): ``set_training_values(xt, yt)`` + ``train()``, ``predict_values`` and
+``predict_derivatives``, so that :class:`SurrogateComp` can wrap it as well as the metamodel.
 """
 
 from __future__ import annotations
@@ -19,6 +23,8 @@ import numpy as np
 import smt.surrogate_models as smt_models
 from openmdao.surrogate_models.surrogate_model import SurrogateModel
 from smt.surrogate_models.surrogate_model import SurrogateModel as SMTModel
+
+from .interface import TrainableSurrogate
 
 try:                                   # installed with scikit-learn, an SMT dependency
     from threadpoolctl import threadpool_limits
@@ -64,8 +70,9 @@ def build_smt_model(model, smt_options: dict | None = None) -> SMTModel:
         raise ValueError(f"SMTSurrogate: SMT model {name} cannot be built with {smt_options}: {error}") from None
 
 
-class SMTSurrogate(SurrogateModel):
-    """OpenMDAO ``SurrogateModel`` wrapping an SMT surrogate.
+class SMTSurrogate(SurrogateModel, TrainableSurrogate):
+    """OpenMDAO ``SurrogateModel`` wrapping an SMT surrogate, trained by OpenMDAO's ``train(x, y)``
+    or by SMT's ``set_training_values(xt, yt)`` then ``train()``.
 
     Parameters
     ----------
@@ -89,6 +96,7 @@ class SMTSurrogate(SurrogateModel):
                              f"{self.model_name} has none (use KRG, KPLS, KPLSK, ...)")
         self._columns: list = []               # per output column: a trained SMT model or a float constant
         self._num_inputs = None
+        self._training = None                  # (xt, yt) of set_training_values
 
     def _declare_options(self):
         self.options.declare("eval_rmse", types=bool, default=False,
@@ -100,12 +108,44 @@ class SMTSurrogate(SurrogateModel):
         return bool(self._prototype.supports.get(capability, False))
 
     @property
+    def num_inputs(self) -> int | None:
+        """Inputs per point nx of the training data (None before training)."""
+        return self._num_inputs
+
+    @property
+    def num_outputs(self) -> int | None:
+        """Output columns ny of the training data (None before training)."""
+        return len(self._columns) if self.trained else None
+
+    @property
+    def is_trained(self) -> bool:
+        return self.trained
+
+    @property
+    def surrogate_label(self) -> str:
+        return f"SMTSurrogate ({self.model_name})"
+
+    def set_training_values(self, xt, yt):
+        """Store training inputs ``xt`` (n, nx) and outputs ``yt`` (n,) or (n, ny) for ``train()``
+        (checked there)."""
+        self._training = (np.array(xt, dtype=float), np.array(yt, dtype=float))
+
+    @property
     def trained_models(self) -> list:
         """The trained SMT model of each output column (a float for a constant column)."""
         return list(self._columns)
 
-    def train(self, x, y):
-        """Fit one SMT model per output column to ``x`` (n, nx) and ``y`` (n,) or (n, ny)."""
+    def train(self, x=None, y=None):
+        """Fit one SMT model per output column to ``x`` (n, nx) and ``y`` (n,) or (n, ny), or, called
+        without arguments, to the values of ``set_training_values``."""
+        if x is None and y is None:
+            if self._training is None:
+                raise ValueError(f"SMTSurrogate ({self.model_name}): no training values; call "
+                                 "set_training_values(xt, yt) before train(), or pass train(x, y)")
+            x, y = self._training
+        elif x is None or y is None:
+            raise ValueError(f"SMTSurrogate ({self.model_name}): train takes both x and y, or neither "
+                             "(after set_training_values)")
         x = np.asarray(x, dtype=float)
         x = x[:, None] if x.ndim == 1 else x
         y = np.asarray(y, dtype=float)
@@ -137,11 +177,27 @@ class SMTSurrogate(SurrogateModel):
         """Mean prediction (n, ny) at ``x`` (nx,) or (n, nx); with ``eval_rmse`` also the rmse."""
         super().predict(x)
         points = self._points(x)
-        mean = np.column_stack([np.full(len(points), model) if isinstance(model, float)
-                                else model.predict_values(points)[:, 0] for model in self._columns])
+        mean = self._mean(points)
         if self.options["eval_rmse"]:
             return mean, np.sqrt(self.predict_variance(points))
         return mean
+
+    def predict_values(self, x):
+        """Mean prediction (n, ny) at points ``x`` (n, nx) (interface verb: never the rmse)."""
+        super().predict(x)
+        return self._mean(self._interface_points(x))
+
+    def predict_derivatives(self, x, kx: int):
+        """d(mean)/d(x[:, kx]) (n, ny) at points ``x`` (n, nx), from SMT's derivative prediction."""
+        super().predict(x)
+        self._require("derivatives", "derivatives")
+        points, kx = self._interface_points(x), self._input_index(kx)
+        return np.column_stack([np.zeros(len(points)) if isinstance(model, float)
+                                else model.predict_derivatives(points, kx)[:, 0] for model in self._columns])
+
+    def _mean(self, points):
+        return np.column_stack([np.full(len(points), model) if isinstance(model, float)
+                                else model.predict_values(points)[:, 0] for model in self._columns])
 
     def predict_variance(self, x):
         """Kriging prediction variance s^2 (n, ny), clipped at zero (round-off at training points)."""

@@ -9,10 +9,16 @@ Eq. (5.4). Each network has one hidden layer of ``N_H`` tanh nodes and a linear 
     R_k = e_k + sum_q g_kq H_q                                                         (5.2)
 
 trained by minimizing the sum of squared errors ``E = sum (f(x) - R)^2`` (5.3). The procedure
-(section 5.4) is: load ranges (Table 15), sampling by a 44-run central composite design plus
-1,000 Latin-hypercube cases for training and 300 uniformly random cases for validation (5.4.2),
-and goodness of fit as the standard deviation of the error on the training cases ("model fit")
-and on the validation cases ("model overall", Table 16).
+(section 5.4) is: load ranges (Table 15), sampling by a central composite design plus
+Latin-hypercube cases for training and uniformly random cases for validation (5.4.2), and
+goodness of fit as the standard deviation of the error on the training cases ("model fit") and
+on the validation cases ("model overall", Table 16).
+
+The thesis' numbers (Table 15 ranges, 5.4.2 sample sizes, Table 16, the 5.4.3 von Mises band) are
+read from ``mdo_rotor/data/surrogates/schank2008_strain_surrogate.yaml``, which cites them
+(:mod:`strain_ann_reference`); the ``THESIS_*`` names and the functions' defaults come from it.
+Load names, sampling and the exact maxima live in :mod:`strain_ann_sampling` and are re-exported
+here.
 
 Here the exact recovery is :class:`~mdo_rotor.components.structures.section_strain_comp.SectionStrainComp`
 (thin-walled composite box, strains at points along every wall) and the network is SMT's ``GENN``
@@ -23,7 +29,9 @@ maximum (that of the point attaining it), and GENN can fit values and gradients 
 
 Arrays: loads (n_cases, 6) in N and N*m, in the order of ``LOAD_NAMES``; maxima (n_cases, 7)
 (strain, dimensionless) in the order of ``RESPONSES``, that of ``SectionStrainComp.max_strain``;
-gradients (n_cases, 7, 6) in 1/N and 1/(N*m).
+gradients (n_cases, 7, 6) in 1/N and 1/(N*m). :class:`StrainANN` has the surrogate interface
+(:mod:`interface`) on the same arrays: ``predict_values`` (n, 6) -> (n, 7), ``predict_derivatives``
+-> (n, 7), and SMT's training verbs.
 """
 
 from __future__ import annotations
@@ -32,46 +40,17 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import openmdao.api as om
-from openmdao.utils.units import convert_units
-from smt.sampling_methods import LHS
 from smt.surrogate_models import GENN
 
-from ...specs import BoxBeamSection, load
-from ...utils.experimental_designs import central_composite_design, coded_scale
-from ..structures.recovery import STRAIN_COMPONENTS
-from ..structures.section_strain_comp import LOAD_INPUTS, SectionStrainComp
+from ...utils.experimental_designs import coded_scale
+from .interface import TrainableSurrogate
+from .strain_ann_sampling import (  # noqa: F401  (re-exported: the module's public names)
+    LOAD_NAMES, LOAD_UNITS, NUM_LOADS, NUM_RESPONSES, RESPONSES, SCHANK2008, THESIS_CCD_CASES, THESIS_HIDDEN_NODES,
+    THESIS_LHS_CASES, THESIS_LOAD_RANGES, THESIS_TABLE_16, THESIS_TEXT_VON_MISES_FIT_STD, THESIS_VALIDATION_CASES,
+    THESIS_VON_MISES_BAND, _check_bounds, _check_count, as_loads, ccd_loads, exact_max_strains,
+    lhs_loads, random_loads, schank2008_rsta69_section, thesis_load_ranges, training_loads,
+)
 
-LOAD_NAMES = tuple(name for name, _, _ in LOAD_INPUTS)
-LOAD_UNITS = tuple(units for _, units, _ in LOAD_INPUTS)
-RESPONSES = STRAIN_COMPONENTS + ("von_mises",)
-NUM_LOADS, NUM_RESPONSES = len(LOAD_NAMES), len(RESPONSES)
-
-# Table 15, final ranges after two refinements. The thesis gives no units; pounds and inch-pounds
-# fit its blade (F1 = 4,000-50,000 is the centrifugal force of a ~200-lb, ~21-ft blade at 12-25 rad/s).
-THESIS_LOAD_RANGES = {
-    "axial_force": (4.0e3, 5.0e4, "lbf"),
-    "chordwise_shear": (-1.0e4, 1.0e4, "lbf"),
-    "flapwise_shear": (-3.0e3, 4.0e3, "lbf"),
-    "torque": (-8.0e3, 8.0e3, "inch*lbf"),
-    "flap_moment": (-5.0e4, 5.0e4, "inch*lbf"),
-    "lag_moment": (-1.0e5, 1.0e5, "inch*lbf"),
-}
-# Section 5.4.2: a CCD in six variables (44 runs), 1,000 LHS cases, 300 random validation cases.
-THESIS_CCD_CASES, THESIS_LHS_CASES, THESIS_VALIDATION_CASES = 44, 1000, 300
-# Table 16: hidden nodes, model-fit error std and model-overall (validation) error std (microstrain).
-THESIS_TABLE_16 = {
-    "von_mises": (16, 38.39, 42.87),
-    "eps11": (16, 0.644, 1.634),
-    "gamma12": (17, 31.533, 35.601),
-    "gamma13": (16, 61.701, 73.721),
-    "eps22": (17, 17.299, 26.778),
-    "gamma23": (17, 25.262, 28.424),
-    "eps33": (17, 22.168, 29.448),
-}
-THESIS_HIDDEN_NODES = {response: row[0] for response, row in THESIS_TABLE_16.items()}
-# Section 5.4.3: the text's von Mises fit std (the table prints 38.39) and its 95.4 % band.
-THESIS_TEXT_VON_MISES_FIT_STD, THESIS_VON_MISES_BAND = 38.92, 86.0
 RANGE_TOLERANCE = 1e-9          # relative slack on the training bounds (the CCD runs sit on them)
 CONSTANT_TOLERANCE = 1e-12      # a response whose spread is below this share of the largest strain is constant
 
@@ -81,112 +60,13 @@ class StrainSurrogateRangeWarning(UserWarning):
     not be extrapolated beyond this limit")."""
 
 
-def thesis_load_ranges() -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper bounds (6,) of Table 15 in N and N*m, in ``LOAD_NAMES`` order."""
-    lower, upper = [], []
-    for name, units in zip(LOAD_NAMES, LOAD_UNITS):
-        low, high, thesis_units = THESIS_LOAD_RANGES[name]
-        lower.append(convert_units(low, thesis_units, units))
-        upper.append(convert_units(high, thesis_units, units))
-    return np.array(lower), np.array(upper)
-
-
-def schank2008_rsta69_section() -> BoxBeamSection:
-    """The built-in stand-in (``schank2008_rsta69_standin``) for the thesis' RSTA 69.75 section
-    (Table 14: IM7/BMI, 50 plies of +-30, +-20 and +-60 deg; the VABS mesh is not published): a
-    6 x 2 in graphite/epoxy box of 50 plies per wall, its dimensions and ply split invented (see
-    its assumptions: ``mdo-rotor check schank2008_rsta69_standin --json``)."""
-    return load("schank2008_rsta69_standin", "section")
-
-
-def _check_bounds(lower, upper) -> tuple[np.ndarray, np.ndarray]:
-    lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-    if lower.shape != (NUM_LOADS,) or upper.shape != (NUM_LOADS,):
-        raise ValueError(f"load bounds must have {NUM_LOADS} entries ({', '.join(LOAD_NAMES)}), got shapes "
-                         f"{lower.shape} and {upper.shape}")
-    if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
-        raise ValueError("load bounds must be finite")
-    bad = np.flatnonzero(upper <= lower)
-    if bad.size:
-        raise ValueError(f"upper load bound must exceed the lower one; '{LOAD_NAMES[bad[0]]}' has "
-                         f"[{lower[bad[0]]:g}, {upper[bad[0]]:g}]")
-    return lower, upper
-
-
-def _check_count(name, value, minimum=1) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
-
-
-def as_loads(loads) -> np.ndarray:
-    """Loads as an array (n_cases, 6); one case may be given as a vector of 6."""
-    loads = np.asarray(loads, dtype=float)
-    if loads.ndim == 1 and loads.size == NUM_LOADS:
-        loads = loads[None, :]
-    if loads.ndim != 2 or loads.shape[1] != NUM_LOADS:
-        raise ValueError(f"loads must have shape (n_cases, {NUM_LOADS}) with columns {', '.join(LOAD_NAMES)}; "
-                         f"got shape {loads.shape}")
-    if not np.all(np.isfinite(loads)):
-        raise ValueError("loads must be finite")
-    return loads
-
-
-def ccd_loads(lower, upper) -> np.ndarray:
-    """The thesis' 44-run CCD over the load box (n = 44, 6): the resolution-V half fraction
-    ``2^(6-1)`` of the corners and the 12 face-centred axial points, no centre run, so that every
-    run lies on the bounds of the ranges."""
-    lower, upper = _check_bounds(lower, upper)
-    coded = central_composite_design(NUM_LOADS, alpha="face_centered", center_points=0, fraction="resolution_v")
-    center, half_range = coded_scale(lower, upper, alpha=1.0, bounds_at="axial")
-    return center + half_range * coded
-
-
-def lhs_loads(lower, upper, num_cases: int = THESIS_LHS_CASES, seed: int = 0) -> np.ndarray:
-    """Latin-hypercube loads (num_cases, 6), each range cut into ``num_cases`` equal bins with one
-    case per bin, the spread improved by the maximin criterion (SMT ``LHS``; the thesis used
-    MATLAB's distance-optimized design)."""
-    lower, upper = _check_bounds(lower, upper)
-    num_cases = _check_count("num_cases", num_cases)
-    return LHS(xlimits=np.column_stack([lower, upper]), criterion="maximin", seed=seed)(num_cases)
-
-
-def random_loads(lower, upper, num_cases: int = THESIS_VALIDATION_CASES, seed: int = 1) -> np.ndarray:
-    """Uniformly random loads (num_cases, 6) within the ranges: the thesis' validation cases."""
-    lower, upper = _check_bounds(lower, upper)
-    num_cases = _check_count("num_cases", num_cases)
-    return lower + (upper - lower) * np.random.default_rng(seed).random((num_cases, NUM_LOADS))
-
-
-def training_loads(lower, upper, num_lhs: int = THESIS_LHS_CASES, seed: int = 0) -> np.ndarray:
-    """CCD followed by LHS cases, (44 + num_lhs, 6)."""
-    return np.vstack([ccd_loads(lower, upper), lhs_loads(lower, upper, num_lhs, seed)])
-
-
-def exact_max_strains(section, loads, points_per_wall: int = 21) -> tuple[np.ndarray, np.ndarray]:
-    """Maxima over the section of each |strain component| and of the von Mises strain (n, 7), and
-    their gradients with respect to the loads (n, 7, 6), from ``SectionStrainComp`` (all cases in
-    one vectorized evaluation; the gradients are its analytic partials)."""
-    loads = as_loads(loads)
-    num_cases = loads.shape[0]
-    problem = om.Problem(reports=False)
-    comp = problem.model.add_subsystem(
-        "section", SectionStrainComp(section=section, num_cases=num_cases, points_per_wall=points_per_wall))
-    problem.setup()
-    for j, name in enumerate(LOAD_NAMES):
-        problem.set_val(f"section.{name}", loads[:, j])
-    problem.run_model()
-    maxima = problem.get_val("section.max_strain").copy()
-    # Each case's maxima depend on its own loads only: the partials are (n, 7) per load.
-    partials = {}
-    comp.compute_partials({name: loads[:, j] for j, name in enumerate(LOAD_NAMES)}, partials)
-    gradients = np.stack([partials["max_strain", name].reshape(num_cases, NUM_RESPONSES) for name in LOAD_NAMES],
-                         axis=-1)
-    return maxima, gradients
-
-
-class StrainANN:
+class StrainANN(TrainableSurrogate):
     """One-hidden-layer networks (Eqs. 5.1-5.3) of the maximum section strains, one per response.
+
+    Trained by :meth:`fit` (loads, maxima, gradients) or by SMT's verbs
+    (``set_training_values(loads, maxima)``, ``set_training_derivatives(loads, column, kx)`` per
+    load, ``train()``); predicts by :meth:`predict` / :meth:`jacobian` or the interface verbs
+    ``predict_values`` / ``predict_derivatives`` (:mod:`interface`; points (n, 6) in N and N*m).
 
     Parameters
     ----------
@@ -233,10 +113,21 @@ class StrainANN:
         self.gradient_weight, self.learning_rate, self.regularization = gradient_weight, learning_rate, regularization
         self.seed = _check_count("seed", seed, minimum=0)
         self._networks: dict | None = None
+        self._training: dict | None = None          # data of set_training_values / set_training_derivatives
 
     @property
     def is_trained(self) -> bool:
         return self._networks is not None
+
+    @property
+    def num_inputs(self) -> int:
+        """The six loads, ``LOAD_NAMES`` order."""
+        return NUM_LOADS
+
+    @property
+    def num_outputs(self) -> int:
+        """The seven maxima, ``RESPONSES`` order."""
+        return NUM_RESPONSES
 
     def coded(self, loads) -> np.ndarray:
         """Coded inputs ``(x - c)/h`` (n, 6), -1 and 1 on the training bounds."""
@@ -289,6 +180,44 @@ class StrainANN:
         self._networks = networks
         return self
 
+    def set_training_values(self, xt, yt) -> None:
+        """Store training loads ``xt`` (n, 6) and exact maxima ``yt`` (n, 7) for :meth:`train`
+        (forgetting earlier training derivatives)."""
+        loads, maxima = as_loads(xt), np.asarray(yt, dtype=float)
+        if maxima.shape != (loads.shape[0], NUM_RESPONSES):
+            raise ValueError(f"training maxima must have shape ({loads.shape[0]}, {NUM_RESPONSES}) for "
+                             f"{loads.shape[0]} load cases, got {maxima.shape}")
+        self._training = {"loads": loads.copy(), "maxima": maxima.copy(), "derivatives": {}}
+
+    def set_training_derivatives(self, xt, dyt_dxt, kx: int) -> None:
+        """Store ``d(maxima)/d(load kx)`` (n, 7), in 1/N or 1/(N*m), at the loads ``xt`` (n, 6) of
+        :meth:`set_training_values` (the networks fit values and gradients at the same cases)."""
+        if self._training is None:
+            raise ValueError("call set_training_values(xt, yt) before set_training_derivatives")
+        kx = self._input_index(kx)
+        if not np.array_equal(as_loads(xt), self._training["loads"]):
+            raise ValueError("set_training_derivatives takes the training loads of set_training_values")
+        column = np.asarray(dyt_dxt, dtype=float)
+        if column.shape != self._training["maxima"].shape:
+            raise ValueError(f"training derivatives must have shape {self._training['maxima'].shape}, "
+                             f"got {column.shape}")
+        self._training["derivatives"][kx] = column.copy()
+
+    def train(self) -> None:
+        """:meth:`fit` to the stored training values and, if ``gradient_weight`` > 0, the stored
+        derivatives with respect to every load."""
+        if self._training is None:
+            raise ValueError("no training values: call set_training_values(xt, yt) (and set_training_derivatives "
+                             "for each load if gradient_weight > 0) before train()")
+        derivatives, gradients = self._training["derivatives"], None
+        if self.gradient_weight > 0.0:
+            missing = [LOAD_NAMES[j] for j in range(NUM_LOADS) if j not in derivatives]
+            if missing:
+                raise ValueError(f"gradient_weight > 0 needs the training derivatives of every load; none were "
+                                 f"set for {missing} (set_training_derivatives, or set gradient_weight=0)")
+            gradients = np.stack([derivatives[j] for j in range(NUM_LOADS)], axis=-1)
+        self.fit(self._training["loads"], self._training["maxima"], gradients)
+
     def _trained(self) -> dict:
         if self._networks is None:
             raise RuntimeError("the strain surrogate is not trained: call StrainANN.fit (or train_strain_ann) first")
@@ -327,10 +256,21 @@ class StrainANN:
         networks = self._trained()
         loads = as_loads(loads)
         self._handle_range(loads, out_of_range)
-        x = self.coded(loads)
+        return self._values(networks, self.coded(loads))
+
+    def _values(self, networks, x) -> np.ndarray:
         columns = [np.full(x.shape[0], net) if isinstance(net, float) else net.predict_values(x)[:, 0]
                    for net in (networks[r] for r in RESPONSES)]
         return np.column_stack(columns)
+
+    def _derivatives(self, networks, x, j: int) -> np.ndarray:
+        """``d(maxima)/d(load j)`` (n, 7) at coded loads ``x``."""
+        result = np.zeros((x.shape[0], NUM_RESPONSES))
+        for k, response in enumerate(RESPONSES):
+            network = networks[response]
+            if not isinstance(network, float):
+                result[:, k] = network.predict_derivatives(x, j)[:, 0] / self.half_range[j]
+        return result
 
     def jacobian(self, loads, out_of_range: str = "warn") -> np.ndarray:
         """Gradients of the predicted maxima with respect to the loads (n, 7, 6), from the network."""
@@ -338,14 +278,20 @@ class StrainANN:
         loads = as_loads(loads)
         self._handle_range(loads, out_of_range)
         x = self.coded(loads)
-        result = np.zeros((x.shape[0], NUM_RESPONSES, NUM_LOADS))
-        for k, response in enumerate(RESPONSES):
-            network = networks[response]
-            if isinstance(network, float):
-                continue
-            for j in range(NUM_LOADS):
-                result[:, k, j] = network.predict_derivatives(x, j)[:, 0] / self.half_range[j]
-        return result
+        return np.stack([self._derivatives(networks, x, j) for j in range(NUM_LOADS)], axis=-1)
+
+    def predict_values(self, x, out_of_range: str = "warn") -> np.ndarray:
+        """Maximum strains (n, 7) at loads ``x`` (n, 6) (interface verb; :meth:`predict`)."""
+        networks, loads = self._trained(), as_loads(self._interface_points(x))
+        self._handle_range(loads, out_of_range)
+        return self._values(networks, self.coded(loads))
+
+    def predict_derivatives(self, x, kx: int, out_of_range: str = "warn") -> np.ndarray:
+        """``d(maxima)/d(load kx)`` (n, 7) at loads ``x`` (n, 6) (interface verb; column ``kx`` of
+        :meth:`jacobian`)."""
+        networks, loads, kx = self._trained(), as_loads(self._interface_points(x)), self._input_index(kx)
+        self._handle_range(loads, out_of_range)
+        return self._derivatives(networks, self.coded(loads), kx)
 
 
 def train_strain_ann(section=None, lower=None, upper=None, num_lhs: int = THESIS_LHS_CASES, seed: int = 0,
@@ -380,7 +326,8 @@ class ErrorStatistics:
     within_two_std : float
         Share of the cases with |error - mean| <= 2 std (0.954 for a normal distribution).
     within_thesis_band : float
-        Share with |error| <= 86 microstrain, the thesis' 95.4 % band of the von Mises error.
+        Share with |error| <= ``THESIS_VON_MISES_BAND`` microstrain, the thesis' 95.4 % band of the
+        von Mises error.
     exact_min, exact_max : float
         Range of the exact response over the cases.
     """
