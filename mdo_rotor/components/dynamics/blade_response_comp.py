@@ -13,6 +13,7 @@ from ...utils import stationwise
 from ...utils.spectral import azimuths, derivative_matrix
 from ..aerodynamics import unsteady
 from . import periodic_response as pr
+from .modal_equations import modal_jacobian, modal_residual, perturbation_matrices
 
 RESPONSE_FIELDS = tuple(f for f in pr.AERO_FIELDS if f[0] not in ("w", "v"))  # the airloads ignore w, v
 AERO_SHAPES = ("w", "w1", "v", "v1", "phi", "pitch")
@@ -207,13 +208,9 @@ class BladeResponseComp(om.ImplicitComponent):
         loads = self._loads({**point, **scalars})
         omega = scalars["rotor_speed"]
         Q = self._generalized(loads, shapes, q, inputs["aero_lag_shortening"])
-        beta = self.grid.precone
-        q1 = coordinates[1]
-        result = {"modal_coordinates": (
-            coordinates[2] + q1 @ inputs["modal_damping"].T / omega + inputs["frequencies_per_rev"] ** 2 * q
-            - Q / omega**2 - 2.0 * np.einsum("il,in,lnk->ik", q, q1, inputs["coriolis"])
-            - 2.0 * np.sin(beta) * q1 @ inputs["precone_coupling"].T
-            + np.sin(beta) * np.cos(beta) * inputs["precone_load"])}
+        result = {"modal_coordinates": modal_residual(
+            coordinates, Q, inputs["frequencies_per_rev"], inputs["modal_damping"], inputs["coriolis"],
+            inputs["precone_coupling"], inputs["precone_load"], omega, self.grid.precone)}
         if self.lag_names:
             shape = self.grid.shape
             states = np.stack([outputs[name] for name in self.lag_names])
@@ -292,20 +289,11 @@ class BladeResponseComp(om.ImplicitComponent):
         G, H, fx, d_coord, d_shape, omega = state.G, state.H, state.fx, state.d_coord, state.d_shape, state.omega
         beta = self.grid.precone
 
-        eye_m, eye_az = np.eye(n_m), np.eye(n_az)
         q1 = coordinates[1]
-        J = (np.einsum("ab,kl->akbl", self.D2, eye_m)
-             + np.einsum("ab,kl->akbl", self.D, inputs["modal_damping"]) / omega
-             + np.einsum("ab,kl->akbl", eye_az, np.diag(inputs["frequencies_per_rev"] ** 2)))
-        J -= (np.einsum("ab,akl->akbl", eye_az, d_coord[0]) + np.einsum("ab,akl->akbl", self.D, d_coord[1])
-              + np.einsum("ab,akl->akbl", self.D2, d_coord[2])) / omega**2
-        B = inputs["coriolis"]
-        diagonal = np.einsum("an,Lnk->akL", q1, B)
-        J[np.arange(n_az), :, np.arange(n_az), :] -= 2.0 * diagonal
-        J -= 2.0 * np.einsum("ab,akL->akbL", self.D, np.einsum("al,lLk->akL", q, B))
-        J -= 2.0 * np.sin(beta) * np.einsum("ab,kl->akbl", self.D, inputs["precone_coupling"])
         size = n_az * n_m
-        partials["modal_coordinates", "modal_coordinates"] = J.reshape(size, size)
+        partials["modal_coordinates", "modal_coordinates"] = modal_jacobian(
+            self.D, self.D2, coordinates, d_coord, inputs["frequencies_per_rev"], inputs["modal_damping"],
+            inputs["coriolis"], inputs["precone_coupling"], omega, beta)
 
         for kind in AERO_SHAPES:
             partials["modal_coordinates", f"aero_{kind}"] = -(d_shape[kind] / omega**2).reshape(size, -1)
@@ -408,16 +396,10 @@ class BladeResponseComp(om.ImplicitComponent):
         """
         n_az, n_m = self.options["num_azimuth"], self.options["num_modes"]
         state = self._sensitivities(inputs, outputs)
-        omega, dc = state.omega, state.d_coord
-        beta = self.grid.precone
-        q, q1 = state.q, state.coordinates[1]
-        B = inputs["coriolis"]
+        K, C, M = perturbation_matrices(state.coordinates, state.d_coord, inputs["frequencies_per_rev"],
+                                        inputs["modal_damping"], inputs["coriolis"], inputs["precone_coupling"],
+                                        state.omega, self.grid.precone)
         eye = np.eye(n_m)
-        K = np.diag(inputs["frequencies_per_rev"] ** 2)[None] - dc[0] / omega**2 \
-            - 2.0 * np.einsum("in,lnk->ikl", q1, B)
-        C = inputs["modal_damping"][None] / omega - dc[1] / omega**2 - 2.0 * np.einsum("im,mlk->ikl", q, B) \
-            - 2.0 * np.sin(beta) * inputs["precone_coupling"][None]
-        M = eye[None] - dc[2] / omega**2
         M_inv = np.linalg.inv(M)
         n_lag = len(self.lag_names) * self.grid.num_points
         n = 2 * n_m + n_lag

@@ -13,15 +13,13 @@ from ...utils.spectral import azimuths, derivative_matrix
 from ..dynamics import modal_sampling
 from ..dynamics import periodic_response as pr
 from ..dynamics.blade_response_comp import SCALAR_DESC, SCALAR_UNITS, add_planform_inputs, declare_grid_options
+from .rotor_loads_kernels import harmonic_load_jacobians, harmonic_loads, modal_chain, performance, summation_maps
 
 AERO_SHAPES = ("w", "w1", "v", "v1", "pitch")
 INERTIAL_SHAPES = ("w", "v", "pitch")
 ELEMENT_PROPERTIES = {"mass_per_length": ("kg/m", "mass per length"),
                       "cg_offset": ("m", "centre of gravity forward of the elastic axis"),
                       "polar_inertia_per_length": ("kg*m**2/m", "polar mass moment of inertia about the elastic axis")}
-# Per-azimuth integrals of one blade: total force and moment about the rotor centre
-# (hub-rotating frame), then the aerodynamic normal force and its radial moment.
-INTEGRALS = pr.HUB_LOADS + ("aero_lift", "aero_lift_moment")
 PERFORMANCE = {
     "thrust": ("N", "mean hub force along the shaft, up"),
     "H_force": ("N", "mean in-plane hub force, aft"),
@@ -166,55 +164,9 @@ class RotorLoadsComp(om.ExplicitComponent):
     def _setup_maps(self):
         """Constant matrices from the per-azimuth integrals L (n_az, 8), flattened, to outputs."""
         rotor, n_az = self.options["rotor"], self.options["num_azimuth"]
-        nb, n_l = rotor.num_blades, len(INTEGRALS)
-        col = {name: k for k, name in enumerate(INTEGRALS)}
-        c, s = np.cos(self.psi), np.sin(self.psi)
-
-        def row(weights):
-            out = np.zeros((n_az, n_l))
-            for name, value in weights.items():
-                out[:, col[name]] = value
-            return out.ravel()
-
-        mean = nb / n_az
-        self.raw = np.array([
-            row({"F_z": mean}),                                             # thrust
-            row({"F_x": mean * c, "F_y": -mean * s}),                       # H (aft)
-            row({"F_x": mean * s, "F_y": mean * c}),                        # Y (advancing side)
-            row({"M_x": mean * c, "M_y": -mean * s}),                       # M_X
-            row({"M_x": mean * s, "M_y": mean * c}),                        # M_Y
-            row({"M_z": mean}),                                             # M_Z
-            row({"aero_lift": mean}),
-            row({"aero_lift_moment": mean * s}),
-            row({"aero_lift_moment": mean * c}),
-        ])
-        # Fixed-frame hub loads at each azimuth: sum over blades of the rotated blade loads.
-        size = n_az * n_l
-        hub = np.zeros((n_az, 6, n_az, n_l))
-        step = n_az // nb
-        for i in range(n_az):
-            for b in range(nb):
-                k = (i + b * step) % n_az
-                ck, sk = c[k], s[k]
-                for offset in (0, 3):
-                    hub[i, offset + 0, k, offset + 0] += ck
-                    hub[i, offset + 0, k, offset + 1] -= sk
-                    hub[i, offset + 1, k, offset + 0] += sk
-                    hub[i, offset + 1, k, offset + 1] += ck
-                    hub[i, offset + 2, k, offset + 2] += 1.0
-        self.hub_map = hub.reshape(n_az * 6, size)
-        # Root loads in the blade frame: moments about the structural root, precone undone.
-        e, beta = rotor.structural_root, rotor.hub.precone
-        o = e * np.array([np.cos(beta), 0.0, np.sin(beta)])
-        cross = np.array([[0.0, -o[2], o[1]], [o[2], 0.0, -o[0]], [-o[1], o[0], 0.0]])   # o x F
-        to_blade = np.array([[np.cos(beta), 0.0, np.sin(beta)], [0.0, 1.0, 0.0], [-np.sin(beta), 0.0, np.cos(beta)]])
-        block = np.zeros((6, n_l))
-        block[:3, :3] = to_blade
-        block[3:, 3:6] = to_blade
-        block[3:, :3] = -to_blade @ cross
-        self.root_map = np.kron(np.eye(n_az), block)
-        cos_rows, sin_rows = pr.harmonic_matrices(n_az, min(self.max_harmonic, (n_az - 1) // 2))
-        self.cos_rows, self.sin_rows = cos_rows, sin_rows
+        self.raw, self.hub_map, self.root_map = summation_maps(self.psi, rotor.num_blades, rotor.structural_root,
+                                                               rotor.hub.precone)
+        self.cos_rows, self.sin_rows = pr.harmonic_matrices(n_az, min(self.max_harmonic, (n_az - 1) // 2))
 
     # -- integrals ----------------------------------------------------------------------------
 
@@ -287,20 +239,8 @@ class RotorLoadsComp(om.ExplicitComponent):
 
     def _performance(self, raw, inputs):
         rotor = self.options["rotor"]
-        thrust, H, Y, MX, MY, MZ, lift_a, roll_a, pitch_a = raw
-        omega, rho, alpha = inputs["rotor_speed"][0], inputs["density"][0], inputs["shaft_angle"][0]
-        area, tip = rotor.disk_area, omega * rotor.radius
-        force_ref = rho * area * tip**2
-        torque = -MZ
-        return {"thrust": thrust, "H_force": H, "Y_force": Y, "roll_moment": -MX, "pitch_moment": MY,
-                "torque": torque, "power": torque * omega, "CT": thrust / force_ref,
-                "CT_sigma": thrust / (force_ref * self.solidity), "CP": torque * omega / (force_ref * tip),
-                "CP_sigma": torque * omega / (force_ref * tip * self.solidity),
-                "CQ_sigma": torque / (force_ref * rotor.radius * self.solidity),
-                "propulsive_force": -(H * np.cos(alpha) + thrust * np.sin(alpha)),
-                "lift": thrust * np.cos(alpha) - H * np.sin(alpha),
-                "aero_CT": lift_a / force_ref, "aero_C_roll": roll_a / (force_ref * rotor.radius),
-                "aero_C_pitch": pitch_a / (force_ref * rotor.radius)}
+        return performance(raw, inputs["rotor_speed"][0], inputs["density"][0], inputs["shaft_angle"][0],
+                           rotor.disk_area, rotor.radius, self.solidity)
 
     def _flapping(self, inputs, q):
         if not self.options["num_modes"]:
@@ -309,16 +249,8 @@ class RotorLoadsComp(om.ExplicitComponent):
         return np.array([self.cos_rows[0] @ beta, self.cos_rows[1] @ beta, self.sin_rows[1] @ beta])
 
     def _vibratory(self, L_flat):
-        n_az = self.options["num_azimuth"]
-        out = {}
-        for frame, matrix in (("hub", self.hub_map), ("root", self.root_map)):
-            history = (matrix @ L_flat).reshape(n_az, 6)
-            cos, sin = self.cos_rows @ history, self.sin_rows @ history
-            amplitude = np.sqrt(cos**2 + sin**2)
-            amplitude[0] = cos[0]
-            out.update({f"{frame}_loads": history, f"{frame}_loads_cos": cos, f"{frame}_loads_sin": sin,
-                        f"{frame}_loads_nrev": amplitude})
-        return out
+        return harmonic_loads(L_flat, self.hub_map, self.root_map, self.cos_rows, self.sin_rows,
+                              self.options["num_azimuth"])
 
     # -- derivatives --------------------------------------------------------------------------
 
@@ -341,17 +273,10 @@ class RotorLoadsComp(om.ExplicitComponent):
                 partials["flapping", "modal_coordinates"] = np.einsum("hi,l->hil", rows, inputs["tip_flap"]).reshape(3, -1)
                 partials["flapping", "tip_flap"] = rows @ q
             return
-        eye6 = np.eye(6)
         for frame, matrix in (("hub", self.hub_map), ("root", self.root_map)):
-            cos_map, sin_map = np.kron(self.cos_rows, eye6) @ matrix, np.kron(self.sin_rows, eye6) @ matrix
-            cos, sin = cos_map @ L.ravel(), sin_map @ L.ravel()
-            amplitude = np.sqrt(cos**2 + sin**2)
-            safe = np.where(amplitude > 1e-300, amplitude, 1.0)
-            amp_map = (cos / safe)[:, None] * cos_map + (sin / safe)[:, None] * sin_map   # smooth where amplitude > 0
-            amp_map[:6] = cos_map[:6]                                                 # 0/rev: the signed mean
-            stacked = np.vstack([matrix, cos_map, sin_map, amp_map])
-            d = self._weighted_partials(stacked, inputs, state)
-            sizes = np.cumsum([0, matrix.shape[0], cos_map.shape[0], sin_map.shape[0], amp_map.shape[0]])
+            maps = harmonic_load_jacobians(matrix, self.cos_rows, self.sin_rows, L.ravel())
+            d = self._weighted_partials(np.vstack(maps), inputs, state)
+            sizes = np.cumsum([0] + [block.shape[0] for block in maps])
             for part, (a, b) in zip(("", "_cos", "_sin", "_nrev"), zip(sizes[:-1], sizes[1:])):
                 for name, value in d.items():
                     partials[f"{frame}_loads{part}", name] = value[a:b]
@@ -437,44 +362,8 @@ class RotorLoadsComp(om.ExplicitComponent):
             np.add.at(out[name].T, self.element, per_point.T)
         if not n_m:
             return out
-        d_coord = np.zeros((3, n_az, n_k, n_m))
-
-        def to_shape(S, c):
-            """sum_i c[i, l] S[i, k, j] -> (k, l, j)."""
-            return (c.T @ S.reshape(n_az, -1)).reshape(n_m, n_k, -1).transpose(1, 0, 2)
-
-        for definitions, sensitivity, shapes, prefix in ((pr.AERO_FIELDS, aero_sensitivity, aero_shapes, "aero"),
-                                                        (pr.INERTIAL_FIELDS, inertial_sensitivity, inertial_shapes,
-                                                         "inertial")):
-            for field, kind, order in definitions:
-                S = sensitivity(field)
-                d_coord[order] += S @ shapes[kind].T
-                key = f"{prefix}_{kind}"
-                out[key] = out.get(key, 0.0) + to_shape(S, coordinates[order])
-        Su, Sr, Sa = (inertial_sensitivity(name) for name in pr.SHORTENING_FIELDS)
-        Su_aero = aero_sensitivity("u")
-        q0, q1, q2 = coordinates
-        Gq, Gq1, Gq2 = (np.einsum("jln,in->ijl", G, c) for c in (q0, q1, q2))
-        Ga_q = np.einsum("jln,in->ijl", aero_shapes["shortening"], q0)
-        # u = -1/2 q G q, u' = -q' G q, u'' = -(q' G q' + q'' G q) (G symmetric)
-        d_coord[0] -= np.matmul(Su, Gq) + np.matmul(Sr, Gq1) + np.matmul(Sa, Gq2) + np.matmul(Su_aero, Ga_q)
-        d_coord[1] -= np.matmul(Sr, Gq) + 2.0 * np.matmul(Sa, Gq1)
-        d_coord[2] -= np.matmul(Sa, Gq)
-
-        def outer(S, a, b):
-            """sum_i S[i, k, j] a_il b_in -> (k, j, l, n)."""
-            ab = (a[:, :, None] * b[:, None, :]).reshape(n_az, -1)
-            return (ab.T @ S.reshape(n_az, -1)).reshape(n_m, n_m, n_k, -1).transpose(2, 3, 0, 1)
-
-        out["inertial_shortening"] = -(0.5 * outer(Su, q0, q0) + outer(Sr, q1, q0) + outer(Sa, q1, q1)
-                                       + outer(Sa, q2, q0)).reshape(n_k, -1)
-        out["aero_shortening"] = -0.5 * outer(Su_aero, q0, q0).reshape(n_k, -1)
-        for key in [k for k in out if k.startswith(("aero_", "inertial_")) and not k.endswith("shortening")]:
-            out[key] = out[key].reshape(n_k, -1)
-        # q' = D q, q'' = D^2 q: d/dq(b) = d/dq0(b) + sum_i D[i, b] d/dq1(i) + D2[i, b] d/dq2(i)
-        total = d_coord[0] + np.einsum("ib,ikl->bkl", self.D, d_coord[1]) + np.einsum("ib,ikl->bkl", self.D2, d_coord[2])
-        out["modal_coordinates"] = total.transpose(1, 0, 2).reshape(n_k, -1)
-        return out
+        return modal_chain(out, n_k, aero_sensitivity, inertial_sensitivity, coordinates, aero_shapes,
+                           inertial_shapes, G, self.D, self.D2)
 
     def setup_partials(self):
         wrt = list(pr.AERO_SCALARS) + list(ELEMENT_PROPERTIES) + list(pr.PLANFORM_FIELDS) + self.point_inputs
