@@ -58,15 +58,19 @@ from .specs import (
     load,
     load_with_info,
 )
+from .study.checks import choice, choices, count, named_values
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_output
 from .study.published import read_published
 from .study.registry import Study, available_studies, find_study
-from .study.surrogate_search import SurrogateSearch, optimize_on_surrogates, start_points
+from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, optimum_summary, start_points,
+                                     surface_values)
 
 __all__ = [
+    "choice", "choices", "count", "named_values",
+    "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",
     "AnalyticAirfoil", "AtmosphereState", "available_studies", "BladeMassComp", "BladeModesComp", "BladeProperties",
     "BladePropertiesComp", "BoxBeamComp", "BoxBeamSection", "CaseStatusDOEDriver", "central_composite_design",

@@ -130,5 +130,7 @@ class CodedDesignSpace:
 
 
 def percent_change(value, reference) -> float:
-    """``100 (value/reference - 1)``."""
+    """``100 (value/reference - 1)``; NaN (None in ``results.json``) for a zero reference."""
+    if float(reference) == 0.0:
+        return float("nan")
     return 100.0 * (float(value) / float(reference) - 1.0)

@@ -22,7 +22,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.surrogates.response_surface_comp import ResponseSurfaceComp
-from .design_space import CodedDesignSpace
+from .design_space import CodedDesignSpace, percent_change
 
 _PROBLEM_NUMBERS = itertools.count(1)            # OpenMDAO wants every problem name unique
 
@@ -167,3 +167,33 @@ def optimize_on_surrogates(surfaces: dict, objective: str, space: CodedDesignSpa
     same = sum(1 for run in feasible
                if np.max(np.abs(np.array(run["coded"]) - np.array(best["coded"]))) < same_optimum_tolerance)
     return SurrogateSearch(best=best, feasible=bool(feasible), runs=runs, num_feasible=len(feasible), num_at_best=same)
+
+
+def surface_values(surfaces: dict, space: CodedDesignSpace, coded) -> dict:
+    """Every surface at coded ``x`` of ``space``, whether it takes the coded vector or the
+    physical variables: ``{response: float}``."""
+    coded = space.check_coded(coded, "coded point")
+    physical = space.center_array + space.scale_array * coded
+    return {name: float(surface(coded if _takes_coded_vector(surface, space) else physical))
+            for name, surface in surfaces.items()}
+
+
+def optimum_summary(search: SurrogateSearch, surfaces: dict, space: CodedDesignSpace, limits: dict) -> dict:
+    """A surrogate optimum for a report: ``coded``, ``design`` (by variable),
+    ``design_change_percent`` (from the space's centre), ``at_bound``, ``constraint_limits``,
+    ``feasible``, ``active_constraints`` (predicted within 1e-6 of the limit, relative),
+    ``rs_baseline`` and ``rs_prediction`` (every surface at the centre and at the optimum),
+    ``rs_change_percent`` and ``starts`` (each start, its end point, objective and violation)."""
+    x = np.array(search.best["coded"])
+    design = space.to_physical(x)
+    baseline = surface_values(surfaces, space, np.zeros(space.size))
+    prediction = surface_values(surfaces, space, x)
+    return {"coded": x.tolist(), "design": space.as_dict(design),
+            "design_change_percent": {name: percent_change(value, centre)
+                                      for name, value, centre in zip(space.variables, design, space.center)},
+            "at_bound": space.at_bound(x), "constraint_limits": dict(limits), "feasible": search.feasible,
+            "active_constraints": [name for name, upper in limits.items()
+                                   if prediction[name] >= upper - 1e-6 * (abs(upper) or 1.0)],
+            "rs_baseline": baseline, "rs_prediction": prediction,
+            "rs_change_percent": {name: percent_change(prediction[name], baseline[name]) for name in prediction},
+            "starts": [{key: run[key] for key in ("start", "coded", "objective", "violation")} for run in search.runs]}

@@ -1,34 +1,6 @@
-"""Formulation check of Murugan & Ganguli (2005): the printed response surfaces re-optimised exactly.
-
-Seed 002 (S. Murugan and R. Ganguli, "Aeroelastic Stability Enhancement and Vibration Suppression in a
-Composite Helicopter Rotor", Journal of Aircraft 42(4), 2005) prints its quadratic response surfaces
-(RS, Eq. 5) in coded variables ``x1..x4`` = ``EI_y, EI_z, GJ, m`` (stiffness over ``m0 Omega^2 R^4``,
-mass over ``m0``). Their optima depend only on the printed coefficients, so they can be reproduced
-without the paper's aeroelastic code:
-
-1. Stability (Eqs. 12-14, 18-21, 22): maximise the lag damping ``J_s`` (Eq. 18) in the +-25 % box,
-   unconstrained, and with ``J_v, J_d1, J_d2`` (Eqs. 19-21) at most ``(1 + c)`` times their baseline
-   values for ``c = 5, 10, 15, 20, 25 %`` (Eq. 14; Eq. 22 is ``c = 5 %``). SLSQP
-   (``om.ScipyOptimizeDriver``) on :class:`ResponseSurfaceComp` with seeded multi-starts; the result is
-   compared with Table 5 and the unconstrained optimum printed in the text.
-2. Vibration (Eqs. 15-17): the surfaces evaluated at the Table 2 optimum, their Hessians, and the
-   minimum of Eq. (15) subject to Eqs. (16)-(17) (Eqs. 10-11), which show that Eq. (15) as printed
-   cannot have produced Table 2 (a norm of hub loads cannot be negative).
-
-Coding (text after Eq. 17; seed 002 digest, section 1.5): ``EI_y = 0.0027 x1 + 0.0108``,
-``EI_z = 0.0067 x2 + 0.0268``, ``GJ = 0.0015375 x3 + 0.00615`` (the exact 25 %, printed rounded as
-0.0015; either value gives the same coded optimum), and ``m = 0.05 x4 + 1`` for the vibration surfaces
-(bounds ``x in [-2, 2]^4``, the CCD axial distance, inferred from Table 2) but ``m = 0.25 x4 + 1`` for
-the stability surfaces (the text: "+-25 % from the baseline value for each design variable", bounds
-``x in [-1, 1]^4``; the unconstrained optimum ``m = 0.75`` is -25 %).
-
-The printed coefficients and Table 5 are in ``published_tables.yaml``.
-Percent changes are RS predictions, ``100 (y(x*)/b0 - 1)`` with ``b0`` the surface's centre value.
-Table 5's percent columns are the paper's analysis-verified values (its J_d1 increase exceeds c for
-c = 5 and 10 %), so they are reported beside the RS predictions, not compared with them.
-
-Every public function returns plain dicts, lists, floats and strings (JSON-serialisable).
-"""
+"""Formulation check of Murugan & Ganguli (2005): the printed response surfaces (Eqs. 15-21)
+re-optimized exactly, against Table 5, the unconstrained optimum of the text and Table 2 (README.md,
+Method). Percent changes are surface predictions, ``100 (y(x*)/b0 - 1)``."""
 
 from __future__ import annotations
 

@@ -1,40 +1,17 @@
-"""Lower level of Murugan & Ganguli (2005): composite box beams for the upper-level blade properties.
-
-Seed 002 (S. Murugan and R. Ganguli, Journal of Aircraft 42(4), 2005, "Composite Box-Beam Design:
-Lower-Level Problem", Tables 6-10). For a target uniform blade (EI_y = ``EI_flap``, EI_z = ``EI_lag``,
-GJ over ``m0 Omega^2 R^4`` and ``m/m0``) a genetic algorithm (GA) picks the ply angles
-``theta_2..theta_7`` from {0, +-45, 90} of the 26-ply walls ``[0, (+-theta_2), ..., (+-theta_7)]_s``
-(Eq. 25) and the outer breadth and height, minimising the stiffness mismatch
-
-    J = ((EI_y^f - EI_y)/EI_y^f)^2 + ((EI_z^f - EI_z)/EI_z^f)^2 + ((GJ^f - GJ)/GJ^f)^2      (Eq. 23)
-
-for graphite/epoxy, boron/epoxy and S-glass/epoxy (Table 6), with the paper's breadth x height
-bounds (4-5 x 2-3 in, 3-5 x 2-3 in, 5-7 x 3-4 in) and GA settings (population 20, crossover 0.5,
-mutation 0.01). Mass is not in J: non-structural mass tops the box up to the target ``m m0``.
-
-The search is :func:`mdo_rotor.optimization.laminate_ga.run_laminate_design` (OpenMDAO's
-SimpleGADriver on the membrane box-beam model): ``num_runs`` seeded GA runs ("the GA is run several
-times, and the optimum solution is taken as the value that gives the lowest (almost zero) J"), each
-followed by an L-BFGS-B refinement of breadth and height at the run's layup (not in the paper; the
-binary GA alone stalls some bit steps from the best dimensions). The generations, runs and bits are
-not given in the paper: the full search uses 16 runs of 10 generations (the GA converges within a
-few generations at these settings, so restarts pay more than generations; about 1 run in 6 finds
-the published class for the Table 7 S-glass/epoxy target), the quick one 3 runs of 6 generations.
-
-Dimensional values: stiffness = nondimensional x ``m0 Omega^2 R^4`` and mass = ``m m0``, the
-reference quantities of the ``murugan2005_rotor`` file (Table 1: 6.1879e6 N*m**2 and 6.46 kg/m).
-The published designs (Tables 7-10) are in ``published_tables.yaml``.
-
-Every public function returns plain dicts, lists, floats and strings (JSON-serialisable).
-"""
+"""Lower level of Murugan & Ganguli (2005): composite box beams whose stiffness matches the
+upper-level targets (Eq. 23), by genetic algorithm, in the three materials of Table 6; and the
+published designs of Tables 7-10 in the same model. The search settings and their reasons are in
+README.md (Method). Stiffness is nondimensional over m0 Omega^2 R^4 and mass over m0, the
+reference quantities of the ``murugan2005_rotor`` file (6.1879e6 N*m**2 and 6.46 kg/m)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 
 import numpy as np
 
-from mdo_rotor.api import laminate_design_problem, load, run_laminate_design, wall_layup
+from mdo_rotor.api import (choice, choices, count, laminate_design_problem, load, named_values, run_laminate_design,
+                           wall_layup)
 
 from .paper import BOX_BEAM_TABLES as PUBLISHED_TABLES
 from .paper import PUBLISHED
@@ -68,44 +45,14 @@ def published_group_counts(table: int, material: str) -> dict:
 
 
 def _check_material(material) -> str:
-    if not isinstance(material, str) or material not in MATERIALS:
-        raise ValueError(f"materials: unknown material {material!r}; seed 002 designs box beams of {MATERIALS} "
-                         "(Table 6, with the paper's breadth and height bounds)")
-    return material
-
-
-def _check_materials(materials) -> tuple:
-    if isinstance(materials, str):
-        materials = (materials,)
-    if not isinstance(materials, Sequence) or len(materials) == 0:
-        raise ValueError(f"materials: expected a non-empty sequence of material names from {MATERIALS}, "
-                         f"got {materials!r}")
-    checked = tuple(_check_material(material) for material in materials)
-    if len(set(checked)) != len(checked):
-        raise ValueError(f"materials: a material is named more than once in {checked}")
-    return checked
+    return choice(material, MATERIALS, "materials", "material", " (Table 6, with the paper's bounds)")
 
 
 def check_targets(targets) -> dict:
     """Nondimensional targets ``{"EI_flap", "EI_lag", "GJ", "mass"}`` (stiffness over ``m0 Omega^2 R^4``,
     mass over ``m0``) from a mapping with those keys or a sequence of four values in that order; each
     must be finite and positive."""
-    if isinstance(targets, Mapping):
-        if set(targets) != set(TARGET_NAMES):
-            raise ValueError(f"targets: expected the keys {TARGET_NAMES}, got {tuple(targets)}")
-        values = {name: targets[name] for name in TARGET_NAMES}
-    else:
-        if isinstance(targets, str) or not isinstance(targets, Sequence | np.ndarray) or np.ndim(targets) != 1 \
-                or len(targets) != 4:
-            raise ValueError(f"targets: expected four nondimensional values {TARGET_NAMES}, got {targets!r}")
-        values = dict(zip(TARGET_NAMES, targets))
-    checked = {}
-    for name, value in values.items():
-        is_number = isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
-        if not (is_number and np.isfinite(value) and value > 0.0):
-            raise ValueError(f"targets: {name} must be a positive, finite nondimensional value, got {value!r}")
-        checked[name] = float(value)
-    return checked
+    return named_values(targets, TARGET_NAMES, "targets", positive=True, what="nondimensional value")
 
 
 def dimensional_targets(targets) -> dict:
@@ -191,8 +138,7 @@ def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 
     """
     material = _check_material(material)
     targets = check_targets(targets)
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ValueError(f"seed: expected a non-negative integer, got {seed!r}")
+    count(seed, "seed")
     settings = _search_settings(quick, search)
     dimensional = dimensional_targets(targets)
     design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material, seed=int(seed),
@@ -224,7 +170,7 @@ def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: in
         (breadth and height bounds per material) and ``materials`` (material -> design).
     """
     targets = check_targets(targets)
-    materials = _check_materials(materials)
+    materials = choices(materials, MATERIALS, "materials", "material")
     _search_settings(quick, search)                   # report bad settings before any run
     return {"targets": targets, "targets_dimensional": dimensional_targets(targets), "quick": bool(quick),
             "seed": int(seed), "stiffness_reference": STIFFNESS_REFERENCE, "m0": M0,

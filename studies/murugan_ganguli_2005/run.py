@@ -1,20 +1,8 @@
-"""Two-level composite rotor design of Murugan & Ganguli (J. Aircraft 42(4), 2005), end to end.
-
-Upper level (``upper_level``): the coupled propulsive trim, periodic response, hub loads and
-Floquet stability of the seed 002 rotor at mu = 0.3 as one OpenMDAO model over EI_flap, EI_lag,
-GJ and mass; the 25-run central composite designs of the vibration and stability spaces;
-quadratic response surfaces; the vibration problem (Eqs. 10-11) and the stability problems
-(unconstrained and Eq. 14 with c = 5-25 %) on them, each optimum verified by the analysis; the
-Table 4 robustness check. Formulation check (``formulation_check``): the paper's printed
-surfaces (Eqs. 15-21) re-optimized. Lower level (``lower_level``): box beams by genetic
-algorithm for three materials matching the stiffness targets (Tables 7-10).
-
-``mdo-rotor study run murugan2005 [--quick] [--out DIR]`` or
-``python -m studies.murugan_ganguli_2005.run [--quick] [--out DIR]`` (default
-``murugan2005_out/``): writes ``results.json``, ``report.md`` (every published table beside ours),
-plots, the N2 diagram (``n2.html``) and the recorded designs of experiments (``*_doe.sql``).
-About three minutes; ``--quick`` (coarser rotor model, shorter GA) under a minute.
-"""
+"""Two-level composite rotor design of Murugan & Ganguli (J. Aircraft 42(4), 2005), end to end:
+the upper level, the formulation check, the lower level, the report, the plots and the N2
+diagram (README.md). ``mdo-rotor study run murugan2005 [--quick] [--out DIR]`` or ``python -m
+studies.murugan_ganguli_2005.run``; writes ``results.json``, ``report.md``, the figures, ``n2.html``
+and the recorded designs of experiments (``*_doe.sql``) to ``DIR`` (default ``murugan2005_out/``)."""
 
 from __future__ import annotations
 

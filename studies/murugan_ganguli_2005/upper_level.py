@@ -1,56 +1,9 @@
-"""Upper level of Murugan & Ganguli (2005), "Aeroelastic Stability Enhancement and Vibration
-Suppression in a Composite Helicopter Rotor", J. Aircraft 42(4): response-surface optimization of
-a uniform hingeless blade's flap, lag and torsional stiffness and mass at advance ratio 0.3.
-
-The analysis (one OpenMDAO model, :func:`analysis_problem`): the design variables ``EI_flap_nd``,
-``EI_lag_nd``, ``GJ_nd`` (over ``m0 Omega^2 R^4``) and ``mass_nd`` (over ``m0``) of Table 1 give
-the element properties (:class:`UniformBladeComp`; the polar inertia and the Lock number follow
-the mass), the ``murugan2005_helicopter`` trims in free flight (propulsive trim) at
-``mu = 0.3`` with 4 flap + 4 lag + 2 torsion modes, attached-flow unsteady aerodynamics and Drees
-inflow, and Floquet theory gives the modal damping about the trimmed periodic state. From its
-outputs:
-
-    J_v  = |F^4p| / (m0 Omega^2 R^2) + |M^4p| / (m0 Omega^2 R^3)                         (Eq. 7)
-    J_dn = |F_root^np| / (m0 Omega^2 R^2) + |M_root^np| / (m0 Omega^2 R^3),  n = 1, 2   (Eqs. 8-9)
-    zeta = -alpha/omega x 100 of the first lag mode (percent)                           (Eq. 4)
-
-``|F^np| = sqrt(sum_i (a_in^2 + b_in^2))`` over the three forces (and likewise the moments),
-with ``a_in``, ``b_in`` the cos and sin coefficients of load ``i`` in
-``x(psi) = a_0 + sum_n (a_n cos n psi + b_n sin n psi)``, exactly as ``RotorLoadsComp`` fits them
-on the collocation azimuths (``hub_loads_cos``/``_sin``: fixed frame at the rotor centre;
-``root_loads_cos``/``_sin``: one blade's root, rotating frame). So each component's n/rev
-magnitude is its ``*_nrev`` amplitude ``sqrt(a_n^2 + b_n^2)`` (half the peak-to-peak of that
-harmonic), and ``|F^np|`` is the Euclidean norm of the three amplitudes. ``m0 = 6.46 kg/m``,
-``Omega = 198.12/4.94 rad/s``, ``R = 4.94 m`` (Table 1): ``m0 Omega^2 R^2 = 253,565 N``.
-
-The paper's J_s is "the least damped lag mode"; its baseline 0.61 % is the first lag mode. In this
-model the higher lag modes (4.4, 11.3, 21.4/rev) are damped less than 0.05 % (no structural
-damping; docs/validation/stability.md), so J_s here is the first lag mode's ``-alpha/omega``.
-
-Design spaces (digest 002, section 1.5), coded ``x`` to physical ``p = p_0 + s x``:
-
-- ``"vibration"``: ``+-1`` is +-25 % of each stiffness (``s = 0.0027, 0.0067, 0.0015375``; the
-  paper prints 0.0015 for GJ, a rounding of 25 % of 0.00615) and +-5 % of the mass (0.05); the
-  optimization bounds are the CCD's axial distance, ``x in [-2, 2]^4`` (Table 2 lies there).
-- ``"stability"``: +-25 % of all four (mass 0.25), ``x in [-1, 1]^4``.
-
-Each space is sampled by the 25-run central composite design (2^4 factorial + 8 axial points at
-``alpha = 2`` + 1 centre run, :func:`run_doe`), fitted with quadratic response surfaces in the
-coded variables (Eq. 5, :func:`fit_surfaces`), and optimized on them by SLSQP from several seeded
-starts: Eqs. 10-11 (:func:`optimize_vibration`: min J_v, J_d1 and J_d2 at most their baseline
-values; J_v through the surface of ln J_v, see ``FITTED``) and Eqs. 12-14 (:func:`optimize_stability`: max zeta, unconstrained or with J_v, J_d1,
-J_d2 at most ``(1 + c)`` times their baseline values). Every optimum is verified by the analysis
-(the paper's Tables 2-5 are analysis values at the response-surface optimum); :func:`robustness`
-is Table 4. All results are plain dicts and lists (JSON-serialisable; NaN becomes None).
-
-Differences from the paper's analysis (UMARC-type: finite elements in space and time,
-Leishman-Beddoes): harmonic-balance collocation in time with a modal blade, no structural damping,
-NACA 0012 tables, Drees inflow (no wake, so none of a wake's higher-harmonic airloads: the 4/rev
-hub loads come from the modal response to the low harmonics and are governed by the modes'
-distance from 3-5/rev) and the assumed fuselage and tail rotor of ``murugan2005_helicopter``
-(its data file lists them). Absolute J values are not comparable with the paper's surfaces (whose
-scaling is unstated, digest 5.2); compare percent changes.
-"""
+"""Upper level of Murugan & Ganguli (2005): the aeroelastic analysis of the uniform blade over
+EI_flap, EI_lag, GJ and mass at mu = 0.3 (one OpenMDAO model), the central composite designs of
+the vibration and stability spaces, their quadratic response surfaces, the vibration problem
+(Eqs. 10-11) and the stability problems (Eqs. 12-14) on them, each optimum verified by the
+analysis, and the Table 4 robustness check. The load indices, the coded spaces and the
+differences from the paper's analysis are set out in README.md (Method)."""
 
 from __future__ import annotations
 
@@ -64,8 +17,8 @@ import openmdao.api as om
 
 from mdo_rotor.api import (CaseStatusDOEDriver, CentralCompositeGenerator, HubLoadIndexComp,
                            QuadraticResponseSurface, Timings, TrimmedVehicleGroup, UniformBladeComp,
-                           fit_recorded_cases, json_ready, load, optimize_on_surrogates, percent_change,
-                           read_recorded_cases, run_analysis, run_recorded_doe, surface_summary)
+                           fit_recorded_cases, json_ready, load, optimize_on_surrogates, optimum_summary,
+                           percent_change, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary)
 
 from .paper import BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
 
@@ -305,21 +258,9 @@ def response_surfaces(surfaces) -> dict:
 
 def _optimum_report(problem_name: str, space, rs: dict, search, limits: dict, verify_design: bool,
                     quick: bool) -> dict:
-    x = np.array(search.best["coded"])
-    design = space.to_physical(x)
-    baseline = {name: float(surface(np.zeros(len(DESIGN_VARIABLES)))) for name, surface in rs.items()}
-    prediction = {name: float(surface(x)) for name, surface in rs.items()}
-    result = {"problem": problem_name, "space": space.name, "coded": x.tolist(),
-              "design": dict(zip(DESIGN_VARIABLES, design.tolist())),
-              "design_change_percent": {n: percent_change(v, b) for n, v, b in zip(DESIGN_VARIABLES, design, BASELINE)},
-              "at_bound": space.at_bound(x), "constraint_limits": limits, "feasible": search.feasible,
-              "active_constraints": [name for name, upper in limits.items()
-                                     if prediction[name] >= upper - 1e-6 * (abs(upper) or 1.0)],
-              "rs_baseline": baseline, "rs_prediction": prediction,
-              "rs_change_percent": {name: percent_change(prediction[name], baseline[name]) for name in prediction},
-              "starts": [{k: run[k] for k in ("start", "coded", "objective", "violation")} for run in search.runs]}
+    result = {"problem": problem_name, "space": space.name, **optimum_summary(search, rs, space, limits)}
     if verify_design:
-        result["verified"] = verify(design, quick)
+        result["verified"] = verify(space.to_physical(result["coded"]), quick)
     return json_ready(result)
 
 
@@ -356,7 +297,8 @@ def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: 
     report["objective"] = objective
     predicted = report["rs_prediction"]
     if objective == "log_J_v":
-        report["rs_J_v_change_percent"] = 100.0 * (math.exp(predicted["log_J_v"] - report["rs_baseline"]["log_J_v"]) - 1)
+        change = predicted["log_J_v"] - report["rs_baseline"]["log_J_v"]
+        report["rs_J_v_change_percent"] = 100.0 * (math.exp(change) - 1)
     else:
         report["rs_J_v_change_percent"] = report["rs_change_percent"]["J_v"]
     return report

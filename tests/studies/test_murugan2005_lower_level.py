@@ -143,7 +143,7 @@ def test_published_designs_in_this_model(lower):
     (lambda m: m.design_box_beams((0.0108, -0.0268, 0.00615, 1.0), quick=True), "EI_lag must be a positive"),
     (lambda m: m.design_box_beams((0.0108, 0.0268, 0.00615, 0.0), quick=True), "mass must be a positive"),
     (lambda m: m.design_box_beams((0.0108, 0.0268, float("nan"), 1.0), quick=True), "GJ must be a positive"),
-    (lambda m: m.design_box_beams((0.0108, 0.0268, 0.00615), quick=True), "expected four nondimensional values"),
+    (lambda m: m.design_box_beams((0.0108, 0.0268, 0.00615), quick=True), "expected 4 nondimensional values"),
     (lambda m: m.design_box_beams({"EI_flap": 0.01, "EI_lag": 0.02, "GJ": 0.006}, quick=True), "expected the keys"),
     (lambda m: m.design_box_beams(TABLE_7_TARGET, quick=True, search={"generations": 5}), "unknown settings"),
     (lambda m: m.design_box_beam(TABLE_7_TARGET, "boron_epoxy", seed=-2), "seed"),

@@ -10,9 +10,9 @@ import numpy as np
 import openmdao.api as om
 import pytest
 
-from mdo_rotor.api import (CodedDesignSpace, Comparison, DefinitionError, QuadraticResponseSurface, Timings,
-                           comparison_table, markdown_table, optimize_on_surrogates, printed_agreement,
-                           read_published, run_analysis)
+from mdo_rotor.api import (CodedDesignSpace, Comparison, DefinitionError, QuadraticResponseSurface, Timings, choice,
+                           choices, comparison_table, count, markdown_table, named_values, optimize_on_surrogates,
+                           optimum_summary, printed_agreement, read_published, run_analysis, surface_values)
 
 SPACE = CodedDesignSpace(("a", "b"), center=(10.0, 100.0), scale=(2.0, 50.0), bound=1.0, name="test", positive=True)
 # f = (z1 - 0.5)^2 + (z2 + 2)^2 = 4.25 - z1 + 4 z2 + z1^2 + z2^2, coefficients [b0, b1, b2, b12, b11, b22]
@@ -155,3 +155,38 @@ def test_timings_record_each_step_in_order():
         pass
     assert list(seconds) == ["first", "second"] and all(v >= 0.0 for v in seconds.values())
     json.dumps(seconds)
+
+
+def test_optimum_summary_reports_the_design_and_the_predictions():
+    """At the constrained minimum (0.2, -1) of f: design (10.4, 50), changes +4 % and -50 % from
+    the centre (10, 100), z2 on its bound, g active at its limit 0.2, f = 1.09 against 4.25 at
+    the centre."""
+    search = optimize_on_surrogates(coded_surfaces(), "f", SPACE, limits={"g": 0.2}, num_starts=2, seed=0)
+    summary = optimum_summary(search, coded_surfaces(), SPACE, {"g": 0.2})
+    assert summary["design"] == pytest.approx({"a": 10.4, "b": 50.0}, rel=1e-6)
+    assert summary["design_change_percent"] == pytest.approx({"a": 4.0, "b": -50.0}, rel=1e-5)
+    assert summary["at_bound"] == [False, True] and summary["active_constraints"] == ["g"]
+    assert summary["rs_baseline"]["f"] == pytest.approx(4.25) and summary["rs_prediction"]["f"] == pytest.approx(1.09)
+    assert len(summary["starts"]) == 2 and np.isnan(summary["rs_change_percent"]["g"])     # g is 0 at the centre
+    assert surface_values(physical_surfaces(), SPACE, [0.2, -1.0]) == pytest.approx(summary["rs_prediction"])
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: named_values((1.0, -2.0), ("a", "b"), "targets", positive=True), "targets: b must be a positive"),
+    (lambda: named_values({"a": 1.0}, ("a", "b"), "targets"), "expected the keys"),
+    (lambda: named_values((1.0,), ("a", "b"), "targets"), "expected 2 values"),
+    (lambda: named_values((1.0, np.inf), ("a", "b"), "targets"), "b must be a finite"),
+    (lambda: choice("lead", ("steel", "glass"), "materials", "material"), "unknown material 'lead'"),
+    (lambda: choices([], ("steel",), "materials", "material"), "non-empty sequence of materials"),
+    (lambda: choices(["steel", "steel"], ("steel",), "materials", "material"), "named more than once"),
+    (lambda: count(-1, "seed"), "seed: expected an integer >= 0"),
+    (lambda: count(True, "seed"), "seed"),
+])
+def test_input_checks_name_the_argument(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_input_checks_pass_good_values_through():
+    assert named_values({"b": 2, "a": 1}, ("a", "b"), "x") == {"a": 1.0, "b": 2.0}
+    assert choices("steel", ("steel", "glass"), "m") == ("steel",) and count(np.int64(3), "n") == 3

@@ -1,0 +1,61 @@
+"""Input checks of study functions: named values, choices from a list, counts. Each raises a
+ValueError whose message starts with the argument's label and says what was expected."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+
+def is_number(value) -> bool:
+    """A real number that is not a bool (numpy scalars included)."""
+    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
+
+
+def named_values(values, names, label: str, *, positive: bool = False, what: str = "value") -> dict:
+    """``{name: float}`` from a mapping with exactly the keys ``names`` or a sequence of
+    ``len(names)`` values in that order; every value finite (and positive when ``positive``)."""
+    names = tuple(names)
+    if isinstance(values, Mapping):
+        if set(values) != set(names):
+            raise ValueError(f"{label}: expected the keys {names}, got {tuple(values)}")
+        values = {name: values[name] for name in names}
+    else:
+        if isinstance(values, str) or not isinstance(values, Sequence | np.ndarray) or np.ndim(values) != 1 \
+                or len(values) != len(names):
+            raise ValueError(f"{label}: expected {len(names)} {what}s {names}, got {values!r}")
+        values = dict(zip(names, values))
+    checked = {}
+    for name, value in values.items():
+        if not (is_number(value) and np.isfinite(value) and (value > 0.0 or not positive)):
+            kind = "a positive, finite" if positive else "a finite"
+            raise ValueError(f"{label}: {name} must be {kind} {what}, got {value!r}")
+        checked[name] = float(value)
+    return checked
+
+
+def choice(value, allowed, label: str, kind: str = "name", hint: str = "") -> str:
+    """``value`` if it is one of ``allowed`` (``kind`` names what it is in the message)."""
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"{label}: unknown {kind} {value!r}; expected one of {tuple(allowed)}{hint}")
+    return value
+
+
+def choices(values, allowed, label: str, kind: str = "name", hint: str = "") -> tuple:
+    """A non-empty tuple of distinct entries of ``allowed`` (one name alone is accepted too)."""
+    if isinstance(values, str):
+        values = (values,)
+    if not isinstance(values, Sequence) or len(values) == 0:
+        raise ValueError(f"{label}: expected a non-empty sequence of {kind}s from {tuple(allowed)}, got {values!r}")
+    checked = tuple(choice(value, allowed, label, kind, hint) for value in values)
+    if len(set(checked)) != len(checked):
+        raise ValueError(f"{label}: a {kind} is named more than once in {checked}")
+    return checked
+
+
+def count(value, label: str, minimum: int = 0) -> int:
+    """``value`` as an int if it is an integer of at least ``minimum``."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
+        raise ValueError(f"{label}: expected an integer >= {minimum}, got {value!r}")
+    return int(value)
