@@ -19,7 +19,7 @@ import pytest
 from openmdao.core.driver import Driver
 from openmdao.utils.assert_utils import assert_check_partials, assert_check_totals
 
-from mdo_rotor.optimization.multiobjective import (SEED_BETA_SETTINGS, Constraint, KSEnvelope, Objective,
+from mdo_rotor.optimization.multiobjective import (BetaSettings, Constraint, KSEnvelope, Objective,
                                                    global_criterion, ks_envelope, min_sum_beta, run_global_criterion,
                                                    run_ks_cycles, switch_rho_when_feasible)
 
@@ -260,7 +260,7 @@ def test_min_sum_beta_with_the_seed_study_a_beta_settings():
     """Seed Table 1 (Study A): beta from 0.10 in [0.0005, 0.1050]. Targets T1 = T2 = 0.5/1.05 weight both
     objectives equally, so the optimum is x = y = 0.5 (F = (0.5, 0.5), on the front) with
     beta_k = 0.5/T - 1 = 0.05, inside the seed's bounds."""
-    settings = SEED_BETA_SETTINGS["A"]
+    settings = BetaSettings(initial=0.10, lower=0.0005, upper=0.1050)      # seed 001, Table 1
     target = 0.5 / 1.05
     problem = analytic_problem(0.9, 0.0)
     formulation = min_sum_beta(problem, ["f1", "f2"], {"f2": target, "f1": target}, CONSTRAINTS,

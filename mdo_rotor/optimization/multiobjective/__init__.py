@@ -61,7 +61,6 @@ from .ks import (
     switch_rho_when_feasible,
 )
 from .min_sum_beta import (
-    SEED_BETA_SETTINGS,
     BetaSettings,
     MinSumBeta,
     TargetDeviationComp,
@@ -70,7 +69,6 @@ from .min_sum_beta import (
 
 __all__ = [
     "DEFAULT_RHO",
-    "SEED_BETA_SETTINGS",
     "BetaSettings",
     "Constraint",
     "GlobalCriterion",

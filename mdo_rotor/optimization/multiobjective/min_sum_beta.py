@@ -27,13 +27,6 @@ class BetaSettings:
     upper: float | None
 
 
-# Seed 001, Tables 1, 3 and 5 (beta initial, lower, upper) of studies A (ch. III), B (ch. IV) and C (ch. V).
-SEED_BETA_SETTINGS = {
-    "A": BetaSettings(0.10, 0.0005, 0.1050),
-    "B": BetaSettings(0.100, 0.005, 0.105),
-    "C": BetaSettings(0.150, 0.001, 0.200),
-}
-
 
 
 class TargetDeviationComp(_FormulationComp):
@@ -112,7 +105,7 @@ def min_sum_beta(problem, objectives, targets, constraints=(), *, beta_initial=0
     Pareto point minimizing ``sum_k s_k F_k / |F~_k|``; reachable targets leave ``beta`` on its
     lower bound and the point need not be Pareto optimal. ``beta_initial``, ``beta_lower``,
     ``beta_upper`` (scalars or one per objective; ``None`` for no upper bound): the defaults bound
-    nothing but ``beta >= 0``; the seed's own values are in :data:`SEED_BETA_SETTINGS`, and an
+    nothing but ``beta >= 0``; the seed's own values (its Tables 1, 3 and 5) belong to its studies, and an
     upper bound the targets cannot meet makes the problem infeasible."""
     model = _model_of(problem)
     objectives, constraints = _objectives(objectives), _constraints(constraints)
