@@ -416,3 +416,12 @@ def test_a_study_that_cannot_be_imported_is_listed_with_its_error(demo_study, ca
     assert "murugan_ganguli_2005" in out and "demo_study" in out and "needs the package foo" in out
     assert main(["study", "run", "demo_study"]) == 2
     assert "cannot be imported" in capsys.readouterr().err
+
+
+def test_a_study_package_without_a_run_module_is_listed_as_broken(demo_study, capsys):
+    folder = demo_study("", "def main(argv):\n    pass\n")
+    (folder / "run.py").unlink()
+    assert main(["study", "list"]) == 0
+    assert "no module 'run'" in capsys.readouterr().out
+    assert main(["study", "run", "demo_study"]) == 2
+    assert "cannot be imported" in capsys.readouterr().err

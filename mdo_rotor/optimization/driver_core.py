@@ -128,11 +128,24 @@ class ModelCase:
     error: AnalysisError | None = None
 
 
+COMMON_SUPPORTS = {"optimization": True, "gradients": True, "multiple_objectives": False,
+                   "integer_design_vars": False, "distributed_design_vars": False}
+
+
 class DriverCore(Driver):
-    """Base of the package's drivers (see the module docstring)."""
+    """Base of the package's drivers (see the module docstring). A driver states what it
+    supports beyond :data:`COMMON_SUPPORTS` in ``SUPPORTS``; ``history`` and ``message`` (why it
+    stopped) start empty."""
+
+    SUPPORTS: dict = {}
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        for key, value in {**COMMON_SUPPORTS, **self.SUPPORTS}.items():
+            self.supports[key] = value
+        self.supports._read_only = True
+        self.history: list = []
+        self.message = ""
         self._case_success, self._case_message = 1, ""
 
     def _get_recorder_metadata(self, case_name):

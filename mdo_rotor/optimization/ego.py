@@ -87,16 +87,12 @@ class EGODriver(DriverCore):
     by ``"expected_improvement=<a>; "`` for an infill.
     """
 
+    SUPPORTS = {"inequality_constraints": True, "two_sided_constraints": True, "equality_constraints": False,
+                "linear_constraints": False}
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        supports = {"optimization": True, "inequality_constraints": True, "two_sided_constraints": True,
-                    "equality_constraints": False, "linear_constraints": False, "gradients": True,
-                    "multiple_objectives": False, "integer_design_vars": False, "distributed_design_vars": False}
-        for key, value in supports.items():
-            self.supports[key] = value
-        self.supports._read_only = True
         self.history = EGOHistory()
-        self.message = ""
         self.cite = CITATIONS
 
     def _declare_options(self):

@@ -21,7 +21,7 @@ PHASES = ("initial", "infill", "polish")
 
 def expected_improvement(mean, std, f_min):
     """Expected improvement of a Gaussian prediction N(mean, std^2) below ``f_min`` (Jones et al.
-    1998; module docstring, step 3) and its partials.
+    1998; EGODriver's docstring in ego.py, step 3) and its partials.
 
     Parameters
     ----------
@@ -48,7 +48,7 @@ def expected_improvement(mean, std, f_min):
 
 
 def probability_of_feasibility(mean, std, lower, upper):
-    """``P[lower <= G <= upper]`` for ``G ~ N(mean, std^2)`` (module docstring, step 3) and its
+    """``P[lower <= G <= upper]`` for ``G ~ N(mean, std^2)`` (EGODriver's docstring in ego.py, step 3) and its
     partials ``(pf, d_pf/d_mean, d_pf/d_std)``. Infinite bounds make it one-sided; ``std = 0`` is
     deterministic (1 inside the bounds, 0 outside)."""
     mean, std = np.asarray(mean, dtype=float), np.asarray(std, dtype=float)
@@ -220,7 +220,7 @@ class EGOHistory:
 
 
 class InfillCriterion:
-    """The infill criterion ``a(u)`` of the module docstring (step 3) and its gradient: EI of the
+    """The infill criterion ``a(u)`` of the EGODriver docstring in ego.py (step 3) and its gradient: EI of the
     ``objective`` kriging below ``f_min`` (omitted when ``f_min`` is None) times
     ``P[lower <= G <= upper]`` of each bounded one-output kriging in ``bounded``, a list of
     ``(SMTSurrogate, lower, upper)`` (constraint components, success indicator)."""

@@ -80,18 +80,9 @@ class GRGDriver(InequalityHandling, DriverCore):
     recorders.
     """
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self.supports["optimization"] = True
-        self.supports["inequality_constraints"] = True
-        self.supports["equality_constraints"] = True
-        self.supports["two_sided_constraints"] = True
-        self.supports["linear_constraints"] = True
-        self.supports["gradients"] = True
-        self.supports["multiple_objectives"] = False
-        self.supports._read_only = True
-        self.history: list[dict] = []
-        self.message = ""
+    SUPPORTS = {"inequality_constraints": True, "equality_constraints": True, "two_sided_constraints": True,
+                "linear_constraints": True, "integer_design_vars": True, "distributed_design_vars": True}
+    # (discrete design variables are refused in _setup_driver with a message naming the variable)
 
     def _declare_options(self):
         declare_grg_options(self.options)

@@ -115,20 +115,11 @@ class SAODriver(DriverCore):
     role (``start``, ``normalised``, ``candidate``, ``restoration``, ``final``) in ``msg``.
     """
 
+    SUPPORTS = {"inequality_constraints": True, "equality_constraints": True, "two_sided_constraints": True,
+                "linear_constraints": False}
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self.supports["optimization"] = True
-        self.supports["inequality_constraints"] = True
-        self.supports["equality_constraints"] = True
-        self.supports["two_sided_constraints"] = True
-        self.supports["linear_constraints"] = False
-        self.supports["gradients"] = True
-        self.supports["multiple_objectives"] = False
-        self.supports["integer_design_vars"] = False
-        self.supports["distributed_design_vars"] = False
-        self.supports._read_only = True
-        self.history: list[dict] = []
-        self.message = ""
         self.converged = False
         self._model_at = None
 

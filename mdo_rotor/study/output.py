@@ -124,6 +124,16 @@ class Timings(dict):
         doe = seconds.measure("vibration_doe", run_doe, "vibration")
     """
 
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.started = time.perf_counter()
+
+    def total(self, label: str = "total") -> float:
+        """Record and return the wall time since these timings began (s), steps and the time
+        between them included."""
+        self[label] = time.perf_counter() - self.started
+        return self[label]
+
     @contextmanager
     def timing(self, label: str):
         started = time.perf_counter()

@@ -18,6 +18,7 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 import importlib.resources
+import importlib.util
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -48,8 +49,12 @@ class Study:
 
 def _describe(name: str, package: str) -> Study:
     module = importlib.import_module(package)
+    if importlib.util.find_spec(f"{package}.run") is None:
+        raise ImportError(f"the package '{package}' has no module 'run' (with main(argv))")
     readme = importlib.resources.files(package).joinpath("README.md")
-    title = readme.read_text(encoding="utf-8").splitlines()[0].lstrip("# ").strip() if readme.is_file() else ""
+    lines = [line for line in readme.read_text(encoding="utf-8").splitlines() if line.strip()] \
+        if readme.is_file() else []
+    title = lines[0].lstrip("# ").strip() if lines else ""
     default_out = getattr(module, "DEFAULT_OUT", None)
     return Study(name, package, title, tuple(getattr(module, "ALIASES", ())),
                  Path(default_out) if default_out is not None else None)

@@ -80,6 +80,10 @@ class _SurfaceProblem:
         styles = {_takes_coded_vector(surface, space) for surface in surfaces.values()}
         if len(styles) != 1:
             raise ValueError("the surfaces mix coded and physical inputs; give them all in one form")
+        vector_names = {surface.inputs[0][0] for surface in surfaces.values()} if True in styles else set()
+        if len(vector_names) > 1:
+            raise ValueError(f"the coded surfaces take differently named vectors {sorted(vector_names)}; they must "
+                             "share one input, the design variable")
         self.coded_input = surfaces[objective].inputs[0][0] if styles.pop() else None
         self.surfaces, self.space = surfaces, space
         problem = om.Problem(name=f"surrogate_search_{objective}_{next(_PROBLEM_NUMBERS)}", reports=False)

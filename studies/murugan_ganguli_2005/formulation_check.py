@@ -4,6 +4,7 @@ Method). Percent changes are surface predictions, ``100 (y(x*)/b0 - 1)``."""
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 
 import numpy as np
@@ -61,7 +62,7 @@ def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, n
         raise ValueError(f"constrained_responses: expected names from {CONSTRAINED_RESPONSES}, "
                          f"got {constrained_responses!r}")
     surfaces = printed_surfaces("stability", gj_half_range)
-    space = SPACES["stability"]
+    space = dataclasses.replace(SPACES["stability"], scale=tuple(surfaces["J_s"].half_range))   # their coding
     limits = {} if c is None else {name: (1.0 + c) * surfaces[name].coefficients[0]
                                    for name in CONSTRAINED_RESPONSES if name in constrained_responses}
     best = _search(surfaces, "J_s", True, limits, space, num_starts, seed)
@@ -79,7 +80,7 @@ def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, n
     if published is not None:
         printed_point = np.array([float(v) for v in published["design"]])
         printed_values = {name: float(s(printed_point)) for name, s in surfaces.items()}
-        result["published"] = published
+        result["published"] = copy.deepcopy(published)
         result["comparison"] = printed_agreement(optimum, published["design"], NAMES.values())
         result["rs_at_published_optimum"] = {"coded": [float(v) for v in surfaces["J_s"].coded(printed_point)],
                                              "rs_values": printed_values,
@@ -124,7 +125,7 @@ def minimise_vibration_surface(bound: float = SPACES["vibration"].bound, *, num_
     if not (isinstance(bound, int | float) and np.isfinite(bound) and bound > 0.0):
         raise ValueError(f"bound: the coded half-width must be positive, got {bound!r}")
     surfaces = printed_surfaces("vibration")
-    space = dataclasses.replace(SPACES["vibration"], bound=float(bound))
+    space = dataclasses.replace(SPACES["vibration"], bound=float(bound), scale=tuple(surfaces["J_v"].half_range))
     limits = {name: surfaces[name].coefficients[0] for name in ("J_d1", "J_d2")}
     best = _search(surfaces, "J_v", False, limits, space, num_starts, seed)
     return {"bound": float(bound), "coded_optimum": [float(v) for v in best["coded"]],

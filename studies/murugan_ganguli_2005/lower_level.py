@@ -174,7 +174,7 @@ def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: in
     _search_settings(quick, search)                   # report bad settings before any run
     return {"targets": targets, "targets_dimensional": dimensional_targets(targets), "quick": bool(quick),
             "seed": int(seed), "stiffness_reference": STIFFNESS_REFERENCE, "m0": M0,
-            "dimension_bounds_in": {m: PROBLEM["dimension_bounds_in"][m] for m in materials},
+            "dimension_bounds_in": {m: [list(b) for b in PROBLEM["dimension_bounds_in"][m]] for m in materials},
             "materials": {m: design_box_beam(targets, m, quick=quick, seed=seed, search=search) for m in materials}}
 
 

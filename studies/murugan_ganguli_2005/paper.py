@@ -4,6 +4,7 @@ the Table 1 baseline, the two coded design spaces, the printed surfaces (Eqs. 15
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from mdo_rotor.api import CodedDesignSpace, QuadraticResponseSurface, read_published
@@ -43,7 +44,7 @@ def printed_surfaces(space: str, gj_half_range: float | None = None) -> dict:
     for GJ: default the exact 25 %, or the printed 0.0015)."""
     half_range = list(design_space(space).scale)
     if gj_half_range is not None:
-        if not (isinstance(gj_half_range, int | float) and gj_half_range > 0.0):
+        if not (isinstance(gj_half_range, int | float) and math.isfinite(gj_half_range) and gj_half_range > 0.0):
             raise ValueError(f"gj_half_range: must be a positive number, got {gj_half_range!r}")
         half_range[2] = gj_half_range
     return {name: QuadraticResponseSurface(entry["coefficients"], list(DESIGN_VARIABLES), BASELINE, half_range,

@@ -98,7 +98,7 @@ def main(argv=None) -> dict:
         with seconds.timing("plots and N2"):
             figures = plots.make_plots(upper, lower, out)
             plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
-        seconds["total"] = sum(seconds.values())
+        seconds.total()
         results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
                    "lower_level": lower, "figures": figures, "seconds": seconds}
         text = report.markdown(results)

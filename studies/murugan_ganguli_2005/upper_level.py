@@ -392,6 +392,6 @@ def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0
     results["paper_optima"] = seconds.measure("paper_optima", lambda: {
         label: {"paper_change_percent": entry["change_percent"], **verify(printed_design(label), quick)}
         for label, entry in OPTIMA.items()})
-    seconds["total"] = sum(seconds.values())
+    seconds.total()
     results["seconds"] = seconds
     return json_ready(results)

@@ -158,3 +158,14 @@ def test_eq15_at_the_table_2_optimum_is_negative_and_indefinite(check):
 def test_bad_input_is_a_clear_error(check, call, match):
     with pytest.raises(ValueError, match=match):
         call(check)
+
+
+def test_either_gj_coding_gives_the_same_coded_optimum(check):
+    """The text after Eq. 17 prints GJ's half-range as 0.0015, the rounding of 25 % of 0.00615
+    (0.0015375): the printed surfaces are functions of the coded x3, so both codings give the same
+    coded optimum (c = 10 %: x3 = -0.7667), and with the printed coding GJ is Table 5's 0.0050."""
+    exact = check.optimise_stability(0.10, num_starts=4)
+    printed = check.optimise_stability(0.10, num_starts=4, gj_half_range=0.0015)
+    np.testing.assert_allclose(printed["coded_optimum"], exact["coded_optimum"], atol=1e-6)
+    assert printed["optimum"]["GJ"] == pytest.approx(0.0050, abs=5e-7)
+    assert printed["rs_at_published_optimum"]["coded"][2] == pytest.approx((0.0050 - 0.00615) / 0.0015, abs=1e-12)

@@ -190,3 +190,18 @@ def test_input_checks_name_the_argument(call, match):
 def test_input_checks_pass_good_values_through():
     assert named_values({"b": 2, "a": 1}, ("a", "b"), "x") == {"a": 1.0, "b": 2.0}
     assert choices("steel", ("steel", "glass"), "m") == ("steel",) and count(np.int64(3), "n") == 3
+
+
+def test_coded_surfaces_must_share_their_input():
+    """A constraint on another vector than the objective's would stay fixed while SLSQP moves the
+    objective's: refused."""
+    surfaces = {"f": QuadraticResponseSurface(F, [("z", 2)], name="f"),
+                "g": QuadraticResponseSurface(G, [("w", 2)], name="g")}
+    with pytest.raises(ValueError, match="differently named vectors"):
+        optimize_on_surrogates(surfaces, "f", SPACE, limits={"g": 0.5})
+
+
+def test_total_time_includes_the_time_between_steps():
+    seconds = Timings()
+    seconds.measure("step", sum, [1])
+    assert seconds.total() >= seconds["step"] and list(seconds) == ["step", "total"]

@@ -154,7 +154,7 @@ class RotorLoadsComp(om.ExplicitComponent):
 
     def _integral_columns(self):
         """What each per-azimuth integral sums: (aero point output, aero weights (m)) and
-        (inertial point output, inertial weights (m)), either None. Here :data:`INTEGRALS`: the
+        (inertial point output, inertial weights (m)), either None. Here :data:`~.rotor_loads_kernels.INTEGRALS`: the
         total force and moment about the rotor centre, the aerodynamic normal force and its
         radial moment."""
         wa, wi = self.aero.weight, self.inertial.weight
