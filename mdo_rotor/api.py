@@ -61,6 +61,7 @@ from .specs import (
 from .study.checks import choice, choices, count, named_values
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
+from .study.figures import surface_slice, write_n2
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_output
 from .study.published import read_published
@@ -69,6 +70,7 @@ from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, op
                                      surface_values)
 
 __all__ = [
+    "surface_slice", "write_n2",
     "choice", "choices", "count", "named_values",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",

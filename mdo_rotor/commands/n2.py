@@ -11,6 +11,7 @@ import openmdao.api as om
 from ..models.trimmed_rotor import TrimmedRotorGroup
 from ..models.trimmed_vehicle import TrimmedVehicleGroup
 from ..specs import DefinitionError, VehicleSpec, load
+from ..study.figures import write_n2
 from .options import flag_error, output_file, whole
 from .output import print_json
 from .trim import MAX_ELEMENTS, MAX_MODES
@@ -52,7 +53,7 @@ def run(args) -> int:
     except ValueError as error:
         raise DefinitionError(spec.source or spec.name, "blade", str(error)) from None
     try:
-        om.n2(problem, outfile=str(out), show_browser=False, display_in_notebook=False, title=f"mdo-rotor: {spec.name}")
+        write_n2(problem, out, title=f"mdo-rotor: {spec.name}")
     except OSError as error:
         raise flag_error("--out", f"cannot write '{out}' ({error.strerror or error})") from None
     inputs = problem.model.list_inputs(out_stream=None, prom_name=True, is_indep_var=True)

@@ -1,6 +1,6 @@
 """Figures of the seed 002 study, made from its results (the recorded designs of experiments, the
 fitted surfaces and the GA histories): response-surface contours, blade frequencies at the
-baseline and the optimum, GA convergence; and the N2 diagram of the analysis model."""
+baseline and the optimum, GA convergence."""
 
 from __future__ import annotations
 
@@ -11,21 +11,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import openmdao.api as om  # noqa: E402
+
+from mdo_rotor.api import surface_slice  # noqa: E402
 
 from . import upper_level  # noqa: E402
 from .paper import PUBLISHED  # noqa: E402
 
 LABELS = ("x1 (EI_flap)", "x2 (EI_lag)", "x3 (GJ)", "x4 (mass)")
-
-
-def _surface_slice(surface, centre, i, j, bound, num=61):
-    """The surface over coded variables ``i`` and ``j`` in [-bound, bound], the others at ``centre``."""
-    grid = np.linspace(-bound, bound, num)
-    X, Y = np.meshgrid(grid, grid)
-    points = np.tile(np.asarray(centre, dtype=float), (X.size, 1))
-    points[:, i], points[:, j] = X.ravel(), Y.ravel()
-    return X, Y, np.array([float(surface(p)) for p in points]).reshape(X.shape)
 
 
 def response_surface_contours(upper: dict, path: Path) -> None:
@@ -34,7 +26,7 @@ def response_surface_contours(upper: dict, path: Path) -> None:
     optimum = np.array(upper["vibration_optimum"]["coded"])
     unconstrained = np.array(next(c for c in upper["stability_optima"] if c.get("c") is None)["coded"])
     figure, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-    X, Y, Z = _surface_slice(vibration["log_J_v"], optimum, 0, 2, 2.0)
+    X, Y, Z = surface_slice(vibration["log_J_v"], optimum, 0, 2, 2.0)
     ratio = np.exp(Z - float(vibration["log_J_v"](np.zeros(4))))
     shown = axes[0].contourf(X, Y, ratio, levels=np.linspace(0.5, 3.0, 11), extend="both", cmap="viridis")
     figure.colorbar(shown, ax=axes[0], label="J_v / J_v baseline (surface of ln J_v)")
@@ -42,7 +34,7 @@ def response_surface_contours(upper: dict, path: Path) -> None:
     axes[0].plot(0, 0, "wo", label="baseline")
     axes[0].set(xlabel=LABELS[0], ylabel=LABELS[2], title="Vibration space: x2, x4 at the optimum")
     axes[0].legend(loc="lower left", fontsize=8)
-    X, Y, Z = _surface_slice(stability["lag_damping_percent"], unconstrained, 2, 3, 1.0)
+    X, Y, Z = surface_slice(stability["lag_damping_percent"], unconstrained, 2, 3, 1.0)
     shown = axes[1].contourf(X, Y, Z, levels=12, cmap="magma")
     figure.colorbar(shown, ax=axes[1], label="first lag mode damping (%)")
     for case in upper["stability_optima"]:
@@ -116,9 +108,3 @@ def make_plots(upper: dict, lower: dict, out: Path) -> list:
     for name, draw in files.items():
         draw(Path(out) / name)
     return list(files)
-
-
-def write_n2(problem: om.Problem, path: Path) -> None:
-    """The N2 diagram of the set-up analysis model."""
-    problem.final_setup()
-    om.n2(problem, outfile=str(path), show_browser=False)

@@ -10,7 +10,7 @@ import argparse
 import warnings
 from pathlib import Path
 
-from mdo_rotor.api import Timings, study_output
+from mdo_rotor.api import Timings, study_output, write_n2
 
 from . import DEFAULT_OUT, formulation_check, lower_level, plots, report, upper_level
 from .paper import BASELINE, BOX_BEAM_TABLES, DESIGN_VARIABLES, NAMES
@@ -97,7 +97,8 @@ def main(argv=None) -> dict:
                      for label, targets in box_beam_targets(upper, args.quick).items()}
         with seconds.timing("plots and N2"):
             figures = plots.make_plots(upper, lower, out)
-            plots.write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html")
+            write_n2(upper_level.analysis_problem(quick=args.quick), out / "n2.html",
+                     title="Murugan & Ganguli (2005): the upper-level analysis")
         seconds.total()
         results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
                    "lower_level": lower, "figures": figures, "seconds": seconds}

@@ -12,7 +12,8 @@ import pytest
 
 from mdo_rotor.api import (CodedDesignSpace, Comparison, DefinitionError, QuadraticResponseSurface, Timings, choice,
                            choices, comparison_table, count, markdown_table, named_values, optimize_on_surrogates,
-                           optimum_summary, printed_agreement, read_published, run_analysis, surface_values)
+                           optimum_summary, printed_agreement, read_published, run_analysis, surface_slice,
+                           surface_values, write_n2)
 
 SPACE = CodedDesignSpace(("a", "b"), center=(10.0, 100.0), scale=(2.0, 50.0), bound=1.0, name="test", positive=True)
 # f = (z1 - 0.5)^2 + (z2 + 2)^2 = 4.25 - z1 + 4 z2 + z1^2 + z2^2, coefficients [b0, b1, b2, b12, b11, b22]
@@ -205,3 +206,15 @@ def test_total_time_includes_the_time_between_steps():
     seconds = Timings()
     seconds.measure("step", sum, [1])
     assert seconds.total() >= seconds["step"] and list(seconds) == ["step", "total"]
+
+
+def test_surface_slice_holds_the_other_variables_at_the_centre(tmp_path):
+    """f over z1, z2 at the corners of [-1, 1]^2: (z1 - 0.5)^2 + (z2 + 2)^2 by hand."""
+    X, Y, Z = surface_slice(coded_surfaces()["f"], [0.0, 0.0], 0, 1, 1.0, num=3)
+    assert X.shape == Z.shape == (3, 3)
+    assert Z[0, 0] == pytest.approx((-1 - 0.5) ** 2 + (-1 + 2) ** 2) and Z[2, 2] == pytest.approx(0.25 + 9.0)
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("f", om.ExecComp("y = 2*x"), promotes=["*"])
+    problem.setup()
+    page = write_n2(problem, tmp_path / "n2.html", title="two x")
+    assert page.stat().st_size > 10_000 and "two x" in page.read_text()
