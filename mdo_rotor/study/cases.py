@@ -18,8 +18,9 @@ import openmdao.api as om
 from ..components.surrogates.smt_adapter import single_threaded_blas
 
 
-def failure_message(error: BaseException, default: str = "analysis failed") -> str:
-    """The last line of a solver's error (the line that names the cause)."""
+def failure_message(error, default: str = "analysis failed") -> str:
+    """The last line of a solver's error or of a recorded case's message (the line that names the
+    cause); ``default`` when there is none."""
     lines = str(error).strip().splitlines()
     return lines[-1].strip() if lines else default
 
@@ -77,8 +78,7 @@ def read_recorded_cases(recorder_path, variables, responses, vectors=()) -> list
             entry.update(message="", responses={name: float(np.ravel(case.get_val(name))[0]) for name in responses},
                          **{name: np.ravel(case.get_val(name)).tolist() for name in vectors})
         else:
-            lines = (case.msg or "").strip().splitlines()
-            entry.update(message=lines[-1].strip() if lines else "failed", responses=None,
+            entry.update(message=failure_message(case.msg or "", "failed"), responses=None,
                          **dict.fromkeys(vectors))
         cases.append(entry)
     return cases
