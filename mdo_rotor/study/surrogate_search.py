@@ -32,8 +32,9 @@ class SurrogateSearch:
     """Result of :func:`optimize_on_surrogates`.
 
     ``best`` is one entry of ``runs``: ``start`` and ``coded`` (the start and the end point,
-    clipped to the box), ``objective``, ``values`` (every surface at the end point) and
-    ``violation`` (the largest constraint excess relative to its limit, 0 when feasible).
+    clipped to the box), ``objective``, ``values`` (every surface at the end point),
+    ``violation`` (the largest constraint excess relative to its limit, 0 when feasible) and
+    ``converged`` (SLSQP's own verdict on the run).
     ``feasible``: whether ``best`` meets every constraint within the feasibility tolerance;
     ``num_at_best``: feasible runs that ended within ``same_optimum_tolerance`` (coded) of it.
     """
@@ -108,20 +109,21 @@ class _SurfaceProblem:
         point = coded if self.coded_input is not None else self.space.center_array + self.space.scale_array * coded
         return {name: float(surface(point)) for name, surface in self.surfaces.items()}
 
-    def run_from(self, start: np.ndarray) -> np.ndarray:
-        """Run the driver from coded ``start``; the end point (coded, clipped to the box)."""
+    def run_from(self, start: np.ndarray) -> tuple[np.ndarray, bool]:
+        """Run the driver from coded ``start``: the end point (coded, clipped to the box) and
+        whether SLSQP reported convergence."""
         if self.coded_input is not None:
             self.problem.set_val(self.coded_input, start)
         else:
             for name, value in zip(self.space.variables, self.space.center_array + self.space.scale_array * start):
                 self.problem.set_val(name, value)
-        self.problem.run_driver()
+        converged = bool(self.problem.run_driver().success)
         if self.coded_input is not None:
             end = np.array(self.problem.get_val(self.coded_input), dtype=float)
         else:
             point = np.array([self.problem.get_val(name)[0] for name in self.space.variables])
             end = (point - self.space.center_array) / self.space.scale_array
-        return np.clip(end, -self.space.bound, self.space.bound)
+        return np.clip(end, -self.space.bound, self.space.bound), converged
 
 
 def optimize_on_surrogates(surfaces: dict, objective: str, space: CodedDesignSpace, *, maximize: bool = False,
@@ -159,11 +161,11 @@ def optimize_on_surrogates(surfaces: dict, objective: str, space: CodedDesignSpa
     search = _SurfaceProblem(surfaces, objective, space, maximize, limits, tol, maxiter)
     runs = []
     for start in starts:
-        coded = search.run_from(start)
+        coded, converged = search.run_from(start)
         values = search.evaluate(coded)
         violation = max([0.0] + [(values[name] - upper) / (abs(upper) or 1.0) for name, upper in limits.items()])
         runs.append({"start": start.tolist(), "coded": coded.tolist(), "objective": values[objective],
-                     "violation": violation, "values": values})
+                     "violation": violation, "values": values, "converged": converged})
     search.problem.cleanup()
     feasible = [run for run in runs if run["violation"] <= feasibility_tolerance]
     sign = -1.0 if maximize else 1.0

@@ -66,6 +66,7 @@ def test_multistart_finds_the_constrained_minimum_of_a_quadratic(surfaces):
     Surfaces in coded and in physical variables give the same coded optimum."""
     free = optimize_on_surrogates(surfaces(), "f", SPACE, num_starts=3, seed=1)
     assert free.feasible and free.num_starts == 3 and free.num_at_best == 3
+    assert all(run["converged"] for run in free.runs)
     np.testing.assert_allclose(free.best["coded"], [0.5, -1.0], atol=1e-6)
     assert free.best["values"]["f"] == pytest.approx(1.0, abs=1e-9)
     limited = optimize_on_surrogates(surfaces(), "f", SPACE, limits={"g": 0.2}, num_starts=3, seed=1)
