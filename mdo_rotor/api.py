@@ -59,6 +59,7 @@ from .specs import (
     load_with_info,
 )
 from .study.checks import choice, choices, count, named_values
+from .study.baseline import BaselineAnalysis
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
 from .study.figures import surface_slice, write_n2
@@ -70,6 +71,7 @@ from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, op
                                      surface_values)
 
 __all__ = [
+    "BaselineAnalysis",
     "surface_slice", "write_n2",
     "choice", "choices", "count", "named_values",
     "optimum_summary", "surface_values",

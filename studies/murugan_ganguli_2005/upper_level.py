@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.api import (CaseStatusDOEDriver, CentralCompositeGenerator, HubLoadIndexComp,
+from mdo_rotor.api import (BaselineAnalysis, CaseStatusDOEDriver, CentralCompositeGenerator, HubLoadIndexComp,
                            QuadraticResponseSurface, Timings, TrimmedVehicleGroup, UniformBladeComp,
                            fit_recorded_cases, json_ready, load, optimize_on_surrogates, optimum_summary,
-                           percent_change, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary)
+                           read_recorded_cases, run_recorded_doe, surface_summary)
 
 from .paper import BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
 
@@ -133,10 +133,11 @@ def mode_table(problem: om.Problem) -> list:
 
 
 @functools.lru_cache(maxsize=2)
-def _shared_problem(quick: bool) -> om.Problem:
-    """One analysis problem per discretisation, reused by :func:`evaluate` (each run starts from
-    the classical trim guess, so results do not depend on the previous design)."""
-    return analysis_problem(quick)
+def _analysis(quick: bool) -> BaselineAnalysis:
+    """One analysis per discretisation, reused by :func:`evaluate` and :func:`verify` (each run
+    starts from the classical trim guess, so results do not depend on the previous design)."""
+    return BaselineAnalysis(lambda: analysis_problem(quick), SPACES["vibration"], RESPONSES,
+                            details={"hub_loads_4rev": hub_load_components, "modes": mode_table})
 
 
 def evaluate(design, quick: bool = False) -> dict:
@@ -144,16 +145,15 @@ def evaluate(design, quick: bool = False) -> dict:
     ``message``, ``responses`` (J_v, J_d1, J_d2, lag_damping_percent; None if the analysis
     failed), ``hub_loads_4rev`` (:func:`hub_load_components`), ``modes`` (:func:`mode_table`),
     ``seconds``."""
-    vector = SPACES["vibration"].check_design(design)
-    problem = _shared_problem(bool(quick))
-    run = run_analysis(problem, dict(zip(DESIGN_VARIABLES, vector)))
-    result = {"design": dict(zip(DESIGN_VARIABLES, vector.tolist())), "success": run["success"],
-              "message": run["message"]}
-    if not run["success"]:
-        return {**result, "responses": None, "hub_loads_4rev": None, "modes": None, "seconds": run["seconds"]}
-    responses = {name: float(problem.get_val(name)[0]) for name in RESPONSES}
-    return {**result, "responses": responses, "hub_loads_4rev": hub_load_components(problem),
-            "modes": mode_table(problem), "seconds": run["seconds"]}
+    return _analysis(bool(quick)).evaluate(design)
+
+
+def verify(design, quick: bool = False) -> dict:
+    """:func:`evaluate` of ``design`` with the percent changes of its responses from the
+    baseline analysis (``change_percent``; the damping change is the "increase in damping" of
+    Table 5) and of its variables (``design_change_percent``); ``baseline`` and ``change_percent``
+    are None if the analysis failed."""
+    return _analysis(bool(quick)).verify(design)
 
 
 def hub_load_components(problem: om.Problem) -> dict:
@@ -164,31 +164,6 @@ def hub_load_components(problem: om.Problem) -> dict:
     force, moment = load_reference()
     scales = (force,) * 3 + (moment,) * 3
     return {name: float(a / scale) for name, a, scale in zip(("Fx", "Fy", "Fz", "Mx", "My", "Mz"), amplitudes, scales)}
-
-
-@functools.lru_cache(maxsize=2)
-def _baseline(quick: bool) -> dict:
-    baseline = evaluate(BASELINE, quick)
-    if not baseline["success"]:
-        raise om.AnalysisError(f"the baseline analysis failed: {baseline['message']}")
-    return baseline
-
-
-def verify(design, quick: bool = False) -> dict:
-    """:func:`evaluate` of ``design`` with the percent changes of its responses from the
-    baseline analysis (``change_percent``; the damping change is the "increase in damping" of
-    Table 5) and of its variables (``design_change_percent``); ``baseline`` and ``change_percent``
-    are None if the analysis failed."""
-    result = evaluate(design, quick)
-    result["design_change_percent"] = {name: percent_change(result["design"][name], base)
-                                       for name, base in zip(DESIGN_VARIABLES, BASELINE)}
-    result["baseline"] = result["change_percent"] = None
-    if result["success"]:
-        baseline = _baseline(bool(quick))["responses"]
-        result["baseline"] = baseline
-        result["change_percent"] = {name: percent_change(result["responses"][name], baseline[name])
-                                    for name in RESPONSES}
-    return json_ready(result)
 
 
 # -- design of experiments and response surfaces ----------------------------------------------
@@ -332,36 +307,9 @@ def stability_sweep(surfaces, allowances=(None,) + STABILITY_ALLOWANCES, **optio
 
 def robustness(design, quick: bool = False, perturbation: float = ROBUSTNESS_PERTURBATION) -> dict:
     """Table 4: each variable ``+-perturbation`` (fraction) about ``design`` with the others
-    held, by the analysis; J_v's change from the baseline analysis in percent.
-
-    Returns ``design``, ``J_v_change_percent`` at the design itself, ``rows`` (per variable:
-    ``variable``, ``plus`` and ``minus`` with ``value``, ``J_v``, ``J_v_change_percent``, None if
-    the analysis failed) and ``mean_change_percent`` over the successful perturbed analyses."""
-    if isinstance(perturbation, bool) or not isinstance(perturbation, (int, float)) or not 0 < perturbation < 1:
-        raise ValueError(f"perturbation must be a fraction in (0, 1), got {perturbation!r}")
-    center = SPACES["vibration"].check_design(design)
-    reference = _baseline(bool(quick))["responses"]["J_v"]
-
-    def point(vector):
-        result = evaluate(vector, quick)
-        value = result["responses"]["J_v"] if result["success"] else None
-        return value, None if value is None else percent_change(value, reference)
-
-    at_design, change = point(center)
-    rows, changes = [], []
-    for i, name in enumerate(DESIGN_VARIABLES):
-        row = {"variable": name}
-        for label, sign in (("plus", 1.0), ("minus", -1.0)):
-            vector = center.copy()
-            vector[i] *= 1.0 + sign * perturbation
-            value, delta = point(vector)
-            row[label] = {"value": float(vector[i]), "J_v": value, "J_v_change_percent": delta}
-            if delta is not None:
-                changes.append(delta)
-        rows.append(row)
-    return json_ready({"design": dict(zip(DESIGN_VARIABLES, center.tolist())), "perturbation": perturbation,
-                      "J_v": at_design, "J_v_change_percent": change, "rows": rows,
-                      "mean_change_percent": float(np.mean(changes)) if changes else None})
+    held, by the analysis; J_v's change from the baseline analysis in percent (``rows``, and
+    ``mean_change_percent`` over the successful perturbed analyses)."""
+    return _analysis(bool(quick)).one_at_a_time(design, "J_v", perturbation)
 
 
 # -- the whole upper level --------------------------------------------------------------------

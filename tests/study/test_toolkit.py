@@ -10,10 +10,10 @@ import numpy as np
 import openmdao.api as om
 import pytest
 
-from mdo_rotor.api import (CodedDesignSpace, Comparison, DefinitionError, QuadraticResponseSurface, Timings, choice,
-                           choices, comparison_table, count, markdown_table, named_values, optimize_on_surrogates,
-                           optimum_summary, printed_agreement, read_published, run_analysis, surface_slice,
-                           surface_values, write_n2)
+from mdo_rotor.api import (BaselineAnalysis, CodedDesignSpace, Comparison, DefinitionError, QuadraticResponseSurface,
+                           Timings, choice, choices, comparison_table, count, markdown_table, named_values,
+                           optimize_on_surrogates, optimum_summary, printed_agreement, read_published, run_analysis,
+                           surface_slice, surface_values, write_n2)
 
 SPACE = CodedDesignSpace(("a", "b"), center=(10.0, 100.0), scale=(2.0, 50.0), bound=1.0, name="test", positive=True)
 # f = (z1 - 0.5)^2 + (z2 + 2)^2 = 4.25 - z1 + 4 z2 + z1^2 + z2^2, coefficients [b0, b1, b2, b12, b11, b22]
@@ -219,3 +219,26 @@ def test_surface_slice_holds_the_other_variables_at_the_centre(tmp_path):
     problem.setup()
     page = write_n2(problem, tmp_path / "n2.html", title="two x")
     assert page.stat().st_size > 10_000 and "two x" in page.read_text()
+
+
+def test_baseline_analysis_compares_each_design_with_the_centre():
+    """y = 2 x about the centre x = 0.5: at x = 0.75, y = 1.5 is +50 % of the baseline's 1; one
+    at a time +-10 % gives 1.1 and 0.9 (+-10 %); a design where the trim fails (x > 1) is a result
+    with its cause, not an error."""
+    space = CodedDesignSpace(("x",), center=(0.5,), scale=(0.25,), name="line", positive=True)
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("trim", FailingTrim(), promotes=["*"])
+    problem.setup()
+    analysis = BaselineAnalysis(problem, space, ["y"], details={"twice": lambda p: float(p.get_val("y")[0]) * 2})
+    verified = analysis.verify([0.75])
+    assert verified["responses"]["y"] == pytest.approx(1.5) and verified["twice"] == pytest.approx(3.0)
+    assert verified["change_percent"]["y"] == pytest.approx(50.0)
+    assert verified["design_change_percent"]["x"] == pytest.approx(50.0)
+    failed = analysis.verify([2.0])
+    assert not failed["success"] and failed["change_percent"] is None and failed["twice"] is None
+    assert "trim did not converge" in failed["message"]
+    sweep = analysis.one_at_a_time([0.5], "y", 0.1)
+    assert sweep["rows"][0]["plus"]["y_change_percent"] == pytest.approx(10.0)
+    assert sweep["rows"][0]["minus"]["y"] == pytest.approx(0.9) and sweep["mean_change_percent"] == pytest.approx(0.0)
+    with pytest.raises(ValueError, match="perturbation must be a fraction"):
+        analysis.one_at_a_time([0.5], "y", 1.5)
