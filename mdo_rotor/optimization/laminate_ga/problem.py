@@ -255,11 +255,8 @@ def run_laminate_design(targets, material, *, plies_per_wall: int | None = None,
     Returns
     -------
     LaminateDesign
-
-    Raises
-    ------
-    ValueError
-        Naming the argument, when one of the required settings is missing or any argument is invalid.
+        Raises ValueError as :func:`laminate_design_problem` does, and for ``num_runs`` and
+        ``target_mass_per_length``.
     """
     _check_required(plies_per_wall=plies_per_wall, ply_thickness=ply_thickness, width_bounds=width_bounds,
                     height_bounds=height_bounds)
