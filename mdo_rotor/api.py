@@ -58,7 +58,7 @@ from .specs import (
     load,
     load_with_info,
 )
-from .study.checks import choice, choices, count, named_values
+from .utils.checks import choice, choices, count, named_values
 from .study.baseline import BaselineAnalysis
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement

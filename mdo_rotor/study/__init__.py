@@ -7,7 +7,8 @@
 - :mod:`.comparison`: ours-beside-the-paper Markdown tables and agreement with printed digits;
 - :mod:`.published`: published tables read from the data file beside a study;
 - :mod:`.output`: the output folder, ``results.json`` (numpy-aware, ``status``) and timings;
-- :mod:`.registry`: the installed studies, by entry point.
+- :mod:`.registry`: the installed studies, by entry point;
+- input checks (:mod:`mdo_rotor.utils.checks`, shared with the library).
 
 The public names are exported from :mod:`mdo_rotor.api`; docs/writing_a_study.md shows them at work.
 """

@@ -22,6 +22,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..components.surrogates.response_surface_comp import ResponseSurfaceComp
+from ..utils.checks import count
 from .design_space import CodedDesignSpace, percent_change
 
 _PROBLEM_NUMBERS = itertools.count(1)            # OpenMDAO wants every problem name unique
@@ -52,10 +53,8 @@ class SurrogateSearch:
 
 def start_points(space: CodedDesignSpace, num_starts: int, seed: int) -> np.ndarray:
     """The centre of the box, then ``num_starts - 1`` seeded uniform points in ``[-bound, bound]^k``."""
-    if isinstance(num_starts, bool) or not isinstance(num_starts, int | np.integer) or num_starts < 1:
-        raise ValueError(f"num_starts: expected a positive integer, got {num_starts!r}")
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ValueError(f"seed: expected a non-negative integer, got {seed!r}")
+    count(num_starts, "num_starts", 1)
+    count(seed, "seed")
     rng = np.random.default_rng(seed)
     return np.vstack([np.zeros((1, space.size)), rng.uniform(-space.bound, space.bound, (num_starts - 1, space.size))])
 
@@ -106,8 +105,7 @@ class _SurfaceProblem:
 
     def evaluate(self, coded) -> dict:
         """Every surface at coded ``x`` (evaluated directly, as the component does)."""
-        point = coded if self.coded_input is not None else self.space.center_array + self.space.scale_array * coded
-        return {name: float(surface(point)) for name, surface in self.surfaces.items()}
+        return surface_values(self.surfaces, self.space, coded)
 
     def run_from(self, start: np.ndarray) -> tuple[np.ndarray, bool]:
         """Run the driver from coded ``start``: the end point (coded, clipped to the box) and

@@ -20,6 +20,7 @@ from scipy.optimize import minimize
 
 from ...components.structures.discrete_box_beam_comp import DiscreteBoxBeamComp
 from ...specs import OrthotropicMaterial, load
+from ...utils.checks import count
 from .driver import LaminateGADriver
 from .layup import FIXED_OUTER_PLIES, PLY_ANGLE_CHOICES, PLY_GROUPS, num_groups_for, ply_codes, wall_layup
 from .mismatch import STIFFNESS_NAMES, StiffnessMismatchComp, validate_targets
@@ -57,13 +58,6 @@ def _bounds(name: str, given, minimum: float) -> tuple[float, float]:
     if not (np.isfinite(lower) and np.isfinite(upper) and minimum < lower < upper):
         raise ValueError(f"{name}: need {minimum:.4g} m (twice the wall thickness) < lower < upper, got {given!r}")
     return lower, upper
-
-
-def _check_int(name: str, value, lower: int, upper: int | None = None):
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < lower \
-            or (upper is not None and value > upper):
-        bound = f" and <= {upper}" if upper is not None else ""
-        raise ValueError(f"{name}: expected an integer >= {lower}{bound}, got {value!r}")
 
 
 def _check_probability(name: str, value):
@@ -126,10 +120,10 @@ def laminate_design_problem(targets, material, *, plies_per_wall: int | None = N
     if isinstance(ply_thickness, bool) or not isinstance(ply_thickness, int | float | np.floating) \
             or not (np.isfinite(ply_thickness) and ply_thickness > 0.0):
         raise ValueError(f"ply_thickness: must be a positive length in m, got {ply_thickness!r}")
-    _check_int("seed", seed, 0, 2**32 - 1)
-    _check_int("pop_size", pop_size, 2)
-    _check_int("max_gen", max_gen, 1)
-    _check_int("bits", bits, 1, 30)
+    count(seed, "seed", 0, 2**32 - 1)
+    count(pop_size, "pop_size", 2)
+    count(max_gen, "max_gen", 1)
+    count(bits, "bits", 1, 30)
     _check_probability("Pc", Pc)
     _check_probability("Pm", Pm)
     initial_codes = np.zeros(num_groups, dtype=int) if initial_group_angles is None \
@@ -260,8 +254,8 @@ def run_laminate_design(targets, material, *, plies_per_wall: int | None = None,
     """
     _check_required(plies_per_wall=plies_per_wall, ply_thickness=ply_thickness, width_bounds=width_bounds,
                     height_bounds=height_bounds)
-    _check_int("num_runs", num_runs, 1)
-    _check_int("seed", seed, 0, 2**32 - num_runs)
+    count(num_runs, "num_runs", 1)
+    count(seed, "seed", 0, 2**32 - num_runs)
     if target_mass_per_length is not None and not (isinstance(target_mass_per_length, int | float | np.floating)
                                                    and np.isfinite(target_mass_per_length)
                                                    and target_mass_per_length > 0.0):

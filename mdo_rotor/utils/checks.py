@@ -1,5 +1,5 @@
-"""Input checks of study functions: named values, choices from a list, counts. Each raises a
-ValueError whose message starts with the argument's label and says what was expected."""
+"""Input checks of library and study functions: named values, choices from a list, counts. Each
+raises a ValueError whose message starts with the argument's label and says what was expected."""
 
 from __future__ import annotations
 
@@ -54,8 +54,10 @@ def choices(values, allowed, label: str, kind: str = "name", hint: str = "") -> 
     return checked
 
 
-def count(value, label: str, minimum: int = 0) -> int:
-    """``value`` as an int if it is an integer of at least ``minimum``."""
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
-        raise ValueError(f"{label}: expected an integer >= {minimum}, got {value!r}")
+def count(value, label: str, minimum: int = 0, maximum: int | None = None) -> int:
+    """``value`` as an int if it is an integer of at least ``minimum`` (and at most ``maximum``)."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum \
+            or (maximum is not None and value > maximum):
+        bound = f" and <= {maximum}" if maximum is not None else ""
+        raise ValueError(f"{label}: expected an integer >= {minimum}{bound}, got {value!r}")
     return int(value)
