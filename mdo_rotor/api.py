@@ -30,7 +30,8 @@ from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from .optimization.ego import EGODriver, expected_improvement
 from .optimization.grg import GRGDriver
-from .optimization.laminate_ga import LaminateGADriver, laminate_design_problem, run_laminate_design, wall_layup
+from .optimization.laminate_ga import (LaminateGADriver, evaluate_laminate_design, group_counts,
+                                       laminate_design_problem, ply_counts, run_laminate_design, wall_layup)
 from .optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
 from .optimization.multiobjective import (
     Constraint,
@@ -58,22 +59,26 @@ from .specs import (
     load,
     load_with_info,
 )
-from .utils.checks import choice, choices, count, named_values
+from .utils.checks import choice, choices, count, fraction, named_values
 from .study.baseline import BaselineAnalysis
+from .study.coded_doe import coded_surfaces, fit_coded_surfaces, run_coded_doe
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
-from .study.figures import surface_slice, write_n2
+from .study.figures import convergence_plot, figure_file, grouped_bars, surface_slice, write_n2
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_output
 from .study.published import read_published
+from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
 from .study.registry import Study, available_studies, find_study
 from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, optimum_summary, start_points,
                                      surface_values)
 
 __all__ = [
     "BaselineAnalysis",
-    "surface_slice", "write_n2",
-    "choice", "choices", "count", "named_values",
+    "surface_slice", "write_n2", "convergence_plot", "figure_file", "grouped_bars",
+    "choice", "choices", "count", "fraction", "named_values",
+    "coded_surfaces", "fit_coded_surfaces", "run_coded_doe",
+    "hub_load_amplitudes", "mode_table", "modes_of_kind", "evaluate_laminate_design", "group_counts", "ply_counts",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",
     "AnalyticAirfoil", "AtmosphereState", "available_studies", "BladeMassComp", "BladeModesComp", "BladeProperties",

@@ -4,6 +4,9 @@
 - :mod:`.surrogate_search`: multistart SLSQP on response surfaces over a coded space;
 - :mod:`.cases`: analyses whose failures are results, recorded designs of experiments,
   fit summaries;
+- :mod:`.coded_doe`: designs of experiments over a coded space and their fitted surfaces;
+- :mod:`.rotor_results`: mode tables and hub load amplitudes of a run rotor model;
+- :mod:`.figures`: figure files, grouped bars, convergence histories, surface slices, the N2;
 - :mod:`.comparison`: ours-beside-the-paper Markdown tables and agreement with printed digits;
 - :mod:`.published`: published tables read from the data file beside a study;
 - :mod:`.output`: the output folder, ``results.json`` (numpy-aware, ``status``) and timings;

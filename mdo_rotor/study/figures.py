@@ -1,12 +1,53 @@
-"""What a study's figures share: a response surface over two coded variables (for contour plots)
-and the N2 diagram of an analysis model."""
+"""What a study's figures share: a figure file, grouped bars (ours beside the paper's), optimizer
+or genetic-algorithm convergence histories, a response surface over two coded variables (for
+contour plots) and the N2 diagram of an analysis model.
+
+Figures are drawn on :class:`matplotlib.figure.Figure` objects, without pyplot, so a study sets
+no backend and leaves no open figures."""
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
+from matplotlib.figure import Figure
+
+
+@contextmanager
+def figure_file(path, figsize=(8.0, 4.0), ncols: int = 1, dpi: int = 120):
+    """``(figure, axes)`` with ``ncols`` axes side by side (one axis for 1), written to ``path``
+    (PNG at ``dpi``, tight layout) when the block ends without an error."""
+    figure = Figure(figsize=figsize)
+    yield figure, figure.subplots(1, ncols)
+    figure.tight_layout()
+    figure.savefig(path, dpi=dpi)
+
+
+def grouped_bars(path, categories, series: dict, ylabel: str, title: str, figsize=(8.0, 4.0)) -> None:
+    """One group of bars per category, one bar per entry of ``series`` (``{label: values}``, one
+    value per category), written to ``path``."""
+    with figure_file(path, figsize) as (_, axis):
+        width, x = 0.8 / len(series), np.arange(len(categories))
+        for k, (label, values) in enumerate(series.items()):
+            axis.bar(x + (k - 0.5 * (len(series) - 1)) * width, values, width, label=label)
+        axis.set_xticks(x, list(categories))
+        axis.set(ylabel=ylabel, title=title)
+        axis.legend(fontsize=8)
+
+
+def convergence_plot(path, histories: dict, xlabel: str, ylabel: str, title: str, figsize=(7.0, 4.0)) -> None:
+    """Convergence histories on a log scale: ``{label: (best, mean)}`` draws each label's best
+    value per iteration or generation as a line and, when ``mean`` is not None, its population
+    mean dotted in the same colour; written to ``path``."""
+    with figure_file(path, figsize) as (_, axis):
+        for label, (best, mean) in histories.items():
+            line, = axis.semilogy(best, label=f"{label}, best")
+            if mean is not None:
+                axis.semilogy(mean, ":", color=line.get_color(), label=f"{label}, population mean")
+        axis.set(xlabel=xlabel, ylabel=ylabel, title=title)
+        axis.legend(fontsize=8)
 
 
 def surface_slice(surface, centre, i: int, j: int, bound: float, num: int = 61):

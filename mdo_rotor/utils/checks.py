@@ -1,5 +1,6 @@
-"""Input checks of library and study functions: named values, choices from a list, counts. Each
-raises a ValueError whose message starts with the argument's label and says what was expected."""
+"""Input checks of library and study functions: named values, choices from a list, counts,
+non-negative fractions. Each raises a ValueError whose message starts with the argument's label
+and says what was expected."""
 
 from __future__ import annotations
 
@@ -61,3 +62,15 @@ def count(value, label: str, minimum: int = 0, maximum: int | None = None) -> in
         bound = f" and <= {maximum}" if maximum is not None else ""
         raise ValueError(f"{label}: expected an integer >= {minimum}{bound}, got {value!r}")
     return int(value)
+
+
+def fraction(value, label: str, what: str = "a non-negative fraction", allow_none: bool = False):
+    """``value`` as a float if it is a finite number >= 0 (None passes when ``allow_none``);
+    ``what`` says in the message what the number means (for example "the allowed growth, 0.05
+    for 5 %")."""
+    if value is None and allow_none:
+        return None
+    if not (is_number(value) and np.isfinite(value) and value >= 0.0):
+        alternative = " or None" if allow_none else ""
+        raise ValueError(f"{label}: expected {what}{alternative}, got {value!r}")
+    return float(value)

@@ -9,9 +9,9 @@ import dataclasses
 
 import numpy as np
 
-from mdo_rotor.api import QuadraticResponseSurface, optimize_on_surrogates, printed_agreement
+from mdo_rotor.api import QuadraticResponseSurface, fraction, optimize_on_surrogates, printed_agreement
 
-from .paper import BASELINE, DESIGN_VARIABLES, NAMES, OPTIMA, PUBLISHED, SPACES, TABLE_5, printed_surfaces
+from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, NAMES, OPTIMA, PUBLISHED, SPACES, TABLE_5, printed_surfaces
 
 CONSTRAINED_RESPONSES = ("J_v", "J_d1", "J_d2")             # g1, g2, g3 of Eq. (14)
 STABILITY_CASES = (None, 0.05, 0.10, 0.15, 0.20, 0.25)      # None: unconstrained
@@ -25,15 +25,6 @@ def _named(values) -> dict:
 
 def _percent_changes(surfaces: dict, values: dict) -> dict:
     return {name: float(100.0 * (values[name] / surfaces[name].coefficients[0] - 1.0)) for name in surfaces}
-
-
-def _check_c(c):
-    if c is None:
-        return None
-    if isinstance(c, bool) or not isinstance(c, int | float | np.floating) or not (np.isfinite(c) and c >= 0.0):
-        raise ValueError(f"c: the allowed growth of Eq. (14) must be a non-negative fraction (0.05 for 5 %) or None "
-                         f"(unconstrained), got {c!r}")
-    return float(c)
 
 
 def _search(surfaces, objective, maximize, limits, space, num_starts, seed) -> dict:
@@ -56,7 +47,7 @@ def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, n
     ``published`` (its row) with ``comparison`` (:func:`~mdo_rotor.api.printed_agreement`) and
     ``rs_at_published_optimum`` (the surfaces at the printed optimum, coded and percent changes).
     """
-    c = _check_c(c)
+    c = fraction(c, "c", ALLOWANCE, allow_none=True)
     unknown = set(constrained_responses) - set(CONSTRAINED_RESPONSES)
     if isinstance(constrained_responses, str) or unknown:
         raise ValueError(f"constrained_responses: expected names from {CONSTRAINED_RESPONSES}, "
@@ -108,14 +99,6 @@ def stability_check(cases=STABILITY_CASES, *, num_starts: int = 20, seed: int = 
                                 for r in results if "comparison" in r}}
 
 
-def _definiteness(eigenvalues) -> str:
-    if np.all(eigenvalues > 0.0):
-        return "positive definite"
-    if np.all(eigenvalues < 0.0):
-        return "negative definite"
-    return "indefinite" if np.any(eigenvalues > 0.0) and np.any(eigenvalues < 0.0) else "semidefinite"
-
-
 def minimise_vibration_surface(bound: float = SPACES["vibration"].bound, *, num_starts: int = 20,
                                seed: int = 0) -> dict:
     """The vibration problem (Eqs. 10-11) on the printed surfaces: minimise Eq. (15) subject to
@@ -154,8 +137,8 @@ def vibration_surface_check(*, bounds=(1.0, 2.0), num_starts: int = 20, seed: in
     hessians = {}
     for name, entry in PUBLISHED["surfaces"]["vibration"].items():
         coded_surface = QuadraticResponseSurface(entry["coefficients"], [f"x{i + 1}" for i in range(4)])
-        eigenvalues = np.linalg.eigvalsh(coded_surface.hessian())
-        hessians[name] = {"eigenvalues": [float(v) for v in eigenvalues], "definiteness": _definiteness(eigenvalues)}
+        hessians[name] = {"eigenvalues": np.linalg.eigvalsh(coded_surface.hessian()).tolist(),
+                          "definiteness": coded_surface.definiteness()}
     minima = [minimise_vibration_surface(bound, num_starts=num_starts, seed=seed) for bound in bounds]
     return {"table_2_optimum": _named(point), "at_table_2": at_table_2, "hessians": hessians,
             "constrained_minima": minima,

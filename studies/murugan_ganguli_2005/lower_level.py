@@ -10,8 +10,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from mdo_rotor.api import (choice, choices, count, laminate_design_problem, load, named_values, run_laminate_design,
-                           wall_layup)
+from mdo_rotor.api import (choice, choices, count, evaluate_laminate_design, group_counts, load, named_values,
+                           ply_counts, run_laminate_design)
 
 from .paper import BOX_BEAM_TABLES as PUBLISHED_TABLES
 from .paper import PUBLISHED
@@ -28,7 +28,6 @@ MATERIAL_LABELS = {"graphite_epoxy": "Graphite/epoxy", "boron_epoxy": "Boron/epo
                    "s_glass_epoxy": "S-glass/epoxy"}
 TARGET_NAMES = ("EI_flap", "EI_lag", "GJ", "mass")   # EI_y, EI_z, GJ / (m0 Omega^2 R^4), m/m0
 STIFFNESS_NAMES = TARGET_NAMES[:3]
-PLY_KINDS = (0.0, 45.0, 90.0)                   # group kinds of Eq. (25): 0/0, +45/-45, 90/90
 
 GA_SETTINGS = {"pop_size": 20, "Pc": 0.5, "Pm": 0.01}                    # the paper's
 FULL_SEARCH = {"num_runs": 16, "max_gen": 10, "bits": 8, "refine": True}  # assumed (not in the paper)
@@ -40,8 +39,11 @@ def published_group_counts(table: int, material: str) -> dict:
     the quantity a membrane wall model can identify (stacking order and +-45 sign order cannot be)."""
     if table not in PUBLISHED_TABLES:
         raise ValueError(f"table: expected one of {tuple(PUBLISHED_TABLES)}, got {table!r}")
-    theta = PUBLISHED_TABLES[table]["materials"][_check_material(material)]["theta"][1:]
-    return {f"{kind:g}": sum(1 for angle in theta if abs(angle) == kind) for kind in PLY_KINDS}
+    return _by_angle(group_counts(PUBLISHED_TABLES[table]["materials"][_check_material(material)]["theta"][1:]))
+
+
+def _by_angle(counts: dict) -> dict:
+    return {f"{kind:g}": number for kind, number in counts.items()}      # JSON keys "0", "45", ...
 
 
 def _check_material(material) -> str:
@@ -81,61 +83,36 @@ def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
     return settings
 
 
-def _box_result(targets: dict, group_angles, width: float, height: float, stiffness: dict, objective: float,
-                box_mass: float) -> dict:
-    """The JSON-serialisable description of one box beam (SI inputs)."""
-    dimensional = dimensional_targets(targets)
-    layup = wall_layup(group_angles)
-    theta = [0.0] + [abs(float(angle)) for angle in group_angles]
+def _box_result(targets: dict, design: dict, material: str) -> dict:
+    """One box beam for results.json: the design fields of ``run_laminate_design`` or
+    ``evaluate_laminate_design`` (SI) in the paper's units (in, theta as printed, nondimensional
+    stiffness) beside SI."""
+    group_angles, layup = design["group_angles"], design["ply_angles"]
     return {
-        "width_in": width / INCH, "height_in": height / INCH, "width_m": width, "height_m": height,
-        "theta_deg": theta, "group_angles_deg": [float(angle) for angle in group_angles],
+        "width_in": design["width"] / INCH, "height_in": design["height"] / INCH, "width_m": design["width"],
+        "height_m": design["height"], "theta_deg": [0.0] + [abs(float(angle)) for angle in group_angles],
+        "group_angles_deg": [float(angle) for angle in group_angles],
         "wall_layup_deg": [float(angle) for angle in layup],
-        "group_counts": {f"{kind:g}": sum(1 for angle in group_angles if abs(angle) == kind) for kind in PLY_KINDS},
-        "ply_counts": {f"{kind:g}": sum(1 for angle in layup if angle == kind) for kind in (0.0, 45.0, -45.0, 90.0)},
-        "stiffness": {name: stiffness[name] / STIFFNESS_REFERENCE for name in STIFFNESS_NAMES},
-        "stiffness_dimensional": dict(stiffness),
-        "relative_errors": {name: (stiffness[name] - dimensional[name]) / dimensional[name]
-                            for name in STIFFNESS_NAMES},
-        "objective": objective,
-        "box_mass": box_mass,
-        "nonstructural_mass": dimensional["mass_per_length"] - box_mass,
-        "target_mass": dimensional["mass_per_length"],
-    }
+        "group_counts": _by_angle(group_counts(group_angles)), "ply_counts": _by_angle(ply_counts(layup)),
+        "stiffness": {name: design["stiffness"][name] / STIFFNESS_REFERENCE for name in STIFFNESS_NAMES},
+        "stiffness_dimensional": dict(design["stiffness"]), "relative_errors": dict(design["relative_errors"]),
+        "objective": design["objective"], "box_mass": design["box_mass_per_length"],
+        "nonstructural_mass": design["nonstructural_mass_per_length"],
+        "target_mass": dimensional_targets(targets)["mass_per_length"],
+        "material": material, "material_label": MATERIAL_LABELS[material]}
 
 
 def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 0,
                     search: Mapping | None = None) -> dict:
-    """GA box-beam design of one material for nondimensional ``targets`` (:func:`check_targets`).
-
-    Parameters
-    ----------
-    targets : mapping or sequence
-        ``EI_flap``, ``EI_lag``, ``GJ`` over ``m0 Omega^2 R^4`` and ``mass`` over ``m0``.
-    material : str
-        One of :data:`MATERIALS`.
-    quick : bool
-        :data:`QUICK_SEARCH` instead of :data:`FULL_SEARCH`.
-    seed : int
-        Seed of run 0 (run ``k`` uses ``seed + k``).
-    search : mapping, optional
-        Overrides of the search settings (``num_runs``, ``max_gen``, ``bits``, ``refine``, ``pop_size``,
-        ``Pc``, ``Pm``).
-
-    Returns
-    -------
-    dict
-        Breadth and height (``width_in``, ``height_in``, ``width_m``, ``height_m``); ``theta_deg``
-        (theta_1..theta_7 as the paper prints them, 45 for a +-45 pair), ``group_angles_deg`` (signed
-        codes), ``wall_layup_deg`` (all 26 plies), ``group_counts`` (pairs of 0/45/90) and ``ply_counts``
-        (plies per wall at 0/45/-45/90); ``stiffness`` (nondimensional), ``stiffness_dimensional``
-        (N*m**2), ``relative_errors`` ((achieved - target)/target); ``objective`` (J, Eq. 23, after
-        refinement) and ``ga_objective`` (the GA's best before refinement); ``box_mass``,
-        ``nonstructural_mass`` and ``target_mass`` (kg/m); ``history`` with ``best`` and ``mean`` J per
-        generation of every run (lists of ``num_runs`` lists of ``max_gen + 1`` values; the GA's
-        values, before refinement), ``run_objectives`` and ``best_run``; ``num_evaluations``,
-        ``settings`` and ``seed``.
-    """
+    """GA box-beam design (:func:`~mdo_rotor.api.run_laminate_design`, run ``k`` seeded
+    ``seed + k``) of one of :data:`MATERIALS` for nondimensional ``targets``
+    (:func:`check_targets`), with :data:`QUICK_SEARCH` or :data:`FULL_SEARCH` and the overrides
+    ``search``. Returns breadth and height (in and m), ``theta_deg`` (theta_1..theta_7 as
+    printed, 45 for a +-45 pair), signed ``group_angles_deg``, ``wall_layup_deg``, group and ply
+    counts, nondimensional and SI stiffness, ``relative_errors``, ``objective`` (J, Eq. 23, after
+    refinement) and ``ga_objective`` (before), masses (kg/m), the GA ``history`` (best and mean J
+    per generation of every run), ``run_objectives``, ``best_run``, ``num_evaluations``,
+    ``settings``, ``seed``."""
     material = _check_material(material)
     targets = check_targets(targets)
     count(seed, "seed")
@@ -144,31 +121,18 @@ def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 
     design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material, seed=int(seed),
                                  target_mass_per_length=dimensional["mass_per_length"], **_box_problem(material),
                                  **settings)
-    result = _box_result(targets, design.group_angles, design.width, design.height, design.stiffness,
-                         design.objective, design.box_mass_per_length)
-    result.update({
-        "material": material, "material_label": MATERIAL_LABELS[material],
-        "ga_objective": design.ga_objective,
-        "history": {"best": design.history.tolist(), "mean": design.history_mean.tolist()},
-        "run_objectives": list(design.run_objectives),
-        "best_run": int(np.argmin(design.run_objectives)),
-        "num_evaluations": int(design.num_evaluations),
-        "settings": dict(settings), "seed": int(seed),
-    })
-    return result
+    return {**_box_result(targets, design.evaluation(), material),
+            "ga_objective": design.ga_objective,
+            "history": {"best": design.history.tolist(), "mean": design.history_mean.tolist()},
+            "run_objectives": list(design.run_objectives), "best_run": int(np.argmin(design.run_objectives)),
+            "num_evaluations": int(design.num_evaluations), "settings": dict(settings), "seed": int(seed)}
 
 
 def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: int = 0,
                      search: Mapping | None = None) -> dict:
-    """:func:`design_box_beam` for every material of ``materials`` (all three by default).
-
-    Returns
-    -------
-    dict
-        ``targets`` (nondimensional), ``targets_dimensional`` (N*m**2 and kg/m), ``quick``, ``seed``,
-        ``stiffness_reference`` (``m0 Omega^2 R^4``, N*m**2), ``m0`` (kg/m), ``dimension_bounds_in``
-        (breadth and height bounds per material) and ``materials`` (material -> design).
-    """
+    """:func:`design_box_beam` for every material of ``materials`` (all three by default), with
+    the targets (nondimensional and SI), ``stiffness_reference`` (N*m**2), ``m0`` (kg/m) and the
+    breadth and height bounds (in)."""
     targets = check_targets(targets)
     materials = choices(materials, MATERIALS, "materials", "material")
     _search_settings(quick, search)                   # report bad settings before any run
@@ -179,27 +143,19 @@ def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: in
 
 
 def evaluate_box_beam(targets, material: str, width: float, height: float, theta) -> dict:
-    """A given box beam in the same model: stiffness, errors, J (Eq. 23) and masses for nondimensional
-    ``targets``, outer ``width`` and ``height`` (m) and ``theta`` = theta_1..theta_7 (deg, theta_1 = 0;
-    45 stands for a +-45 pair). Returns the layout of :func:`design_box_beam` without the search fields."""
+    """A given box beam (outer ``width`` and ``height`` in m, ``theta`` = theta_1..theta_7 in deg
+    with theta_1 = 0) in the same model, for nondimensional ``targets``: the layout of
+    :func:`design_box_beam` without the search fields."""
     material = _check_material(material)
     targets = check_targets(targets)
     theta = [float(angle) for angle in theta]
     if len(theta) != 7 or theta[0] != 0.0:
         raise ValueError(f"theta: expected theta_1..theta_7 (deg) with theta_1 = 0 (Eq. 25), got {theta!r}")
     dimensional = dimensional_targets(targets)
-    problem = laminate_design_problem([dimensional[name] for name in STIFFNESS_NAMES], material,
-                                      initial_group_angles=theta[1:], **_box_problem(material))
-    problem.setup()
-    problem.set_val("width", [width], units="m")
-    problem.set_val("height", [height], units="m")
-    problem.run_model()
-    stiffness = {name: float(problem.get_val(name, units="N*m**2")[0]) for name in STIFFNESS_NAMES}
-    result = _box_result(targets, theta[1:], float(width), float(height), stiffness,
-                         float(problem.get_val("stiffness_mismatch")[0]),
-                         float(problem.get_val("mass_per_length", units="kg/m")[0]))
-    result.update({"material": material, "material_label": MATERIAL_LABELS[material]})
-    return result
+    design = evaluate_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material, theta[1:], width,
+                                      height, target_mass_per_length=dimensional["mass_per_length"],
+                                      **_box_problem(material))
+    return _box_result(targets, design, material)
 
 
 def evaluate_published_designs(tables=tuple(PUBLISHED_TABLES)) -> dict:

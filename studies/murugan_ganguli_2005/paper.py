@@ -16,6 +16,7 @@ BASELINE = tuple(PUBLISHED["design_spaces"]["baseline"])               # Table 1
 SPACES = {name: CodedDesignSpace(DESIGN_VARIABLES, BASELINE, tuple(entry["half_range"]), entry["bound"], name,
                                  entry["description"], positive=True)
           for name, entry in PUBLISHED["design_spaces"].items() if name in ("vibration", "stability")}
+ALLOWANCE = "the allowed fractional growth of J_v, J_d1 and J_d2 (0.05 for 5 %, Eq. 14)"     # c of Table 5
 BOX_BEAM_TABLES = PUBLISHED["tables"]                                  # Tables 7-10
 TABLE_5 = {row["c"]: row for row in PUBLISHED["optima"]["table_5"]}
 # The paper's optima by label (the design as floats) with its percent changes

@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.api import (BaselineAnalysis, CaseStatusDOEDriver, CentralCompositeGenerator, HubLoadIndexComp,
-                           QuadraticResponseSurface, Timings, TrimmedVehicleGroup, UniformBladeComp,
-                           fit_recorded_cases, json_ready, load, optimize_on_surrogates, optimum_summary,
-                           read_recorded_cases, run_recorded_doe, surface_summary)
+from mdo_rotor.api import (BaselineAnalysis, CentralCompositeGenerator, HubLoadIndexComp, Timings,
+                           TrimmedVehicleGroup, UniformBladeComp, coded_surfaces, fit_coded_surfaces, fraction,
+                           hub_load_amplitudes, json_ready, load, mode_table, optimize_on_surrogates,
+                           optimum_summary, run_coded_doe)
 
-from .paper import BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
+from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
 
 VEHICLE = "murugan2005_helicopter"
 REFERENCE_SCALES = load(VEHICLE).main_rotor.reference_scales()         # m0 Omega^2 R^n of Table 1
@@ -46,21 +46,6 @@ RECORDED = list(FITTED) + ["frequencies_per_rev", "real_part_per_rev", "frequenc
                            "root_loads_nrev", "collective", "cyclic_cos", "cyclic_sin", "shaft_angle", "CT_sigma"]
 
 
-def coded_to_physical(space, coded) -> dict:
-    """``{name: value}`` of the physical design at coded ``x`` in ``space``."""
-    return dict(zip(DESIGN_VARIABLES, design_space(space).to_physical(coded).tolist()))
-
-
-def physical_to_coded(space, design) -> list:
-    """Coded ``x`` (list of 4) of a physical design in ``space``."""
-    return design_space(space).to_coded(design).tolist()
-
-
-def load_reference() -> tuple:
-    """``(m0 Omega^2 R^2 (N), m0 Omega^2 R^3 (N*m))`` of Table 1's rotor."""
-    return REFERENCE_SCALES["force"], REFERENCE_SCALES["moment"]
-
-
 # -- the analysis -----------------------------------------------------------------------------
 
 def discretisation(quick: bool = False) -> dict:
@@ -80,10 +65,10 @@ def _build_problem(quick: bool, name: str) -> om.Problem:
     group = TrimmedVehicleGroup(vehicle=vehicle, inflow="linear", unsteady=True, stability=True,
                                 mode_counts=MODE_COUNTS, structure=blade, **grid)
     model.add_subsystem("rotor", group, promotes=["*"])
-    force, moment = load_reference()
-    model.add_subsystem("indices", HubLoadIndexComp(max_harmonic=2 * rotor.num_blades, force_reference=force,
-                                                    moment_reference=moment, vibration_harmonic=VIBRATION_HARMONIC,
-                                                    root_harmonics=ROOT_HARMONICS), promotes=["*"])
+    model.add_subsystem("indices", HubLoadIndexComp(
+        max_harmonic=2 * rotor.num_blades, force_reference=REFERENCE_SCALES["force"],
+        moment_reference=REFERENCE_SCALES["moment"], vibration_harmonic=VIBRATION_HARMONIC,
+        root_harmonics=ROOT_HARMONICS), promotes=["*"])
     # Eq. 4 for the first lag mode: BladeModesComp orders the basis flap, lag, torsion
     first_lag = MODE_COUNTS["flap"]
     model.add_subsystem("lag_damping", om.ExecComp("lag_damping_percent = -100.0 * real_part / frequency",
@@ -118,18 +103,14 @@ def analysis_problem(quick: bool = False, space=None, name: str | None = None) -
     return problem
 
 
-def mode_table(problem: om.Problem) -> list:
-    """One dict per mode of the basis, ascending in vacuum frequency (the paper's mode numbers,
-    Table 3): ``mode_number``, ``type``, ``frequency_per_rev`` (vacuum), and the Floquet
-    ``floquet_frequency_per_rev``, ``real_part_per_rev`` and ``damping_percent`` (Eq. 4)."""
-    types = problem.model.rotor.mode_types
-    vacuum = problem.get_val("frequencies_per_rev")
-    sigma, omega = problem.get_val("real_part_per_rev"), problem.get_val("frequency_per_rev")
-    order = np.argsort(vacuum)
-    return [{"mode_number": rank + 1, "type": types[k], "frequency_per_rev": float(vacuum[k]),
-             "floquet_frequency_per_rev": float(omega[k]), "real_part_per_rev": float(sigma[k]),
-             "damping_percent": float(-100.0 * sigma[k] / omega[k]) if omega[k] > 0 else None}
-            for rank, k in enumerate(order)]
+def modes(problem: om.Problem) -> list:
+    """The mode table (:func:`~mdo_rotor.api.mode_table`): the paper's mode numbers of Table 3."""
+    return mode_table(problem, problem.model.rotor.mode_types)
+
+
+def hub_load_components(problem: om.Problem) -> dict:
+    """The 4/rev hub load amplitudes over ``m0 Omega^2 R^2`` and ``m0 Omega^2 R^3`` (Figs. 2-3)."""
+    return hub_load_amplitudes(problem, VIBRATION_HARMONIC, REFERENCE_SCALES["force"], REFERENCE_SCALES["moment"])
 
 
 @functools.lru_cache(maxsize=2)
@@ -137,107 +118,47 @@ def _analysis(quick: bool) -> BaselineAnalysis:
     """One analysis per discretisation, reused by :func:`evaluate` and :func:`verify` (each run
     starts from the classical trim guess, so results do not depend on the previous design)."""
     return BaselineAnalysis(lambda: analysis_problem(quick), SPACES["vibration"], RESPONSES,
-                            details={"hub_loads_4rev": hub_load_components, "modes": mode_table})
+                            details={"hub_loads_4rev": hub_load_components, "modes": modes})
 
 
 def evaluate(design, quick: bool = False) -> dict:
-    """Analysis of one physical design (dict by name or 4 values): ``design``, ``success``,
-    ``message``, ``responses`` (J_v, J_d1, J_d2, lag_damping_percent; None if the analysis
-    failed), ``hub_loads_4rev`` (:func:`hub_load_components`), ``modes`` (:func:`mode_table`),
-    ``seconds``."""
+    """The analysis of one physical design (:meth:`~mdo_rotor.api.BaselineAnalysis.evaluate`),
+    with its ``hub_loads_4rev`` and ``modes``."""
     return _analysis(bool(quick)).evaluate(design)
 
 
 def verify(design, quick: bool = False) -> dict:
-    """:func:`evaluate` of ``design`` with the percent changes of its responses from the
-    baseline analysis (``change_percent``; the damping change is the "increase in damping" of
-    Table 5) and of its variables (``design_change_percent``); ``baseline`` and ``change_percent``
-    are None if the analysis failed."""
+    """:func:`evaluate` with the percent changes from the baseline analysis
+    (:meth:`~mdo_rotor.api.BaselineAnalysis.verify`; the damping change is Table 5's "increase in
+    damping")."""
     return _analysis(bool(quick)).verify(design)
-
-
-def hub_load_components(problem: om.Problem) -> dict:
-    """The 4/rev fixed-frame hub load amplitudes ``Fx, Fy, Fz`` over ``m0 Omega^2 R^2`` and
-    ``Mx, My, Mz`` over ``m0 Omega^2 R^3`` (the paper's Figs. 2-3; X aft, Y to the advancing
-    side, Z up)."""
-    amplitudes = problem.get_val("hub_loads_nrev")[VIBRATION_HARMONIC]
-    force, moment = load_reference()
-    scales = (force,) * 3 + (moment,) * 3
-    return {name: float(a / scale) for name, a, scale in zip(("Fx", "Fy", "Fz", "Mx", "My", "Mz"), amplitudes, scales)}
 
 
 # -- design of experiments and response surfaces ----------------------------------------------
 
 def run_doe(space, quick: bool = False, recorder_path=None) -> dict:
-    """The 25-run central composite design (alpha = 2, one centre run) of ``space``, recorded
-    by ``CaseStatusDOEDriver`` in ``recorder_path`` (default ``<space>_doe.sql`` here): a failed
-    analysis is recorded as failed and the design goes on.
-
-    Returns ``space``, ``recorder_path``, ``quick``, ``cases`` (one dict per run in CCD order:
-    ``name``, ``coded``, ``design``, ``success``, ``message``, ``responses`` or None,
-    ``frequencies_per_rev``), ``num_failed``, ``seconds``."""
+    """The 25-run central composite design (alpha = 2, one centre run) of ``space``, recorded in
+    ``recorder_path`` (default ``<space>_doe.sql``): :func:`~mdo_rotor.api.run_coded_doe`, with
+    ``quick``."""
     space = design_space(space)
-    path = Path(recorder_path or f"{space.name}_doe.sql").resolve()
     problem = _build_problem(quick, f"murugan2005_{space.name}_doe")
-    space.add_design_vars(problem.model, level=1.0)
-    driver = CaseStatusDOEDriver(CentralCompositeGenerator(alpha=CCD_ALPHA, center_points=1, bounds_at="factorial"))
-    seconds = run_recorded_doe(problem, driver, path, RECORDED, prepare=_set_baseline)
-    cases = read_recorded_cases(path, DESIGN_VARIABLES, RESPONSES, vectors=("frequencies_per_rev",))
-    for case in cases:
-        case["coded"] = space.to_coded(case["design"]).round(12).tolist()
-    return json_ready({"space": space.name, "recorder_path": str(path), "quick": bool(quick), "cases": cases,
-                      "num_failed": sum(not case["success"] for case in cases), "seconds": seconds})
+    generator = CentralCompositeGenerator(alpha=CCD_ALPHA, center_points=1, bounds_at="factorial")
+    doe = run_coded_doe(problem, space, generator, recorder_path or f"{space.name}_doe.sql", RECORDED, RESPONSES,
+                        vectors=("frequencies_per_rev",), prepare=_set_baseline)
+    return json_ready({**doe, "quick": bool(quick)})
 
 
-def fit_surfaces(doe, space=None) -> dict:
+def fit_surfaces(doe: dict) -> dict:
     """Quadratic response surfaces (Eq. 5) of J_v, J_d1, J_d2, lag damping and ln J_v in the
-    coded variables of the space, from a :func:`run_doe` result (or its recording path and
-    ``space``).
-
-    Returns ``space``, ``coefficient_names`` (b0, b1..b4, b12..b34, b11..b44: the order of Eqs.
-    15-21), ``surfaces`` (per response: :func:`~mdo_rotor.api.surface_summary` and
-    ``unit_leverage_cases``), ``used_cases``, ``skipped_cases``. With alpha = 2 and one centre run
-    the centre run has unit leverage (the other 24 lie on the sphere |x| = 2): the intercept is
-    exactly the baseline analysis and the centre run cannot be left out
-    (docs/theory/optimization_doe.md)."""
-    if isinstance(doe, dict):
-        path, space = doe["recorder_path"], doe["space"] if space is None else space
-    else:
-        path = doe
-    if space is None:
-        raise ValueError("fit_surfaces needs the design space of a recording path: 'vibration' or 'stability'")
-    space = design_space(space)
-    coding = {name: (center, scale) for name, center, scale in zip(DESIGN_VARIABLES, BASELINE, space.scale)}
-    fit = fit_recorded_cases(str(path), inputs=list(DESIGN_VARIABLES), responses=list(FITTED), coding=coding)
-    surfaces = {name: {**surface_summary(fit[name]), "unit_leverage_cases": [
-        fit.used_cases[i] for i in fit[name].statistics.unit_leverage_cases]} for name in FITTED}
-    return json_ready({"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in
-                                                               enumerate(DESIGN_VARIABLES)],
-                      "coefficient_names": fit[RESPONSES[0]].coefficient_names, "surfaces": surfaces,
-                      "used_cases": list(fit.used_cases),
-                      "skipped_cases": [{"name": c.name, "reason": c.reason} for c in fit.skipped_cases]})
-
-
-def response_surfaces(surfaces) -> dict:
-    """``{response: QuadraticResponseSurface}`` in the coded vector input ``x`` (4,) from a
-    :func:`fit_surfaces` result (or any dict of the same layout with ``coefficients``)."""
-    try:
-        entries = surfaces["surfaces"]
-    except (KeyError, TypeError):
-        raise ValueError("surfaces must be a fit_surfaces result: a dict with 'space' and 'surfaces'") from None
-    return {name: QuadraticResponseSurface(entry["coefficients"], [("x", len(DESIGN_VARIABLES))], name=name)
-            for name, entry in entries.items()}
+    coded variables, from a :func:`run_doe` result (:func:`~mdo_rotor.api.fit_coded_surfaces`).
+    With alpha = 2 and one centre run the centre run has unit leverage (the other 24 lie on the
+    sphere |x| = 2): the intercept is the baseline analysis (docs/theory/optimization_doe.md)."""
+    if not isinstance(doe, dict) or "recorder_path" not in doe:
+        raise ValueError("fit_surfaces takes a run_doe result (a dict with 'space' and 'recorder_path')")
+    return json_ready(fit_coded_surfaces(doe["recorder_path"], design_space(doe["space"]), FITTED))
 
 
 # -- optimization on the response surfaces ----------------------------------------------------
-
-def _optimum_report(problem_name: str, space, rs: dict, search, limits: dict, verify_design: bool,
-                    quick: bool) -> dict:
-    result = {"problem": problem_name, "space": space.name, **optimum_summary(search, rs, space, limits)}
-    if verify_design:
-        result["verified"] = verify(space.to_physical(result["coded"]), quick)
-    return json_ready(result)
-
 
 def _checked_space(surfaces, expected: str):
     space = surfaces.get("space") if isinstance(surfaces, dict) else None
@@ -247,32 +168,37 @@ def _checked_space(surfaces, expected: str):
     return design_space(space)
 
 
+def _surface_optimum(surfaces, space_name: str, objective: str, maximize: bool, limited, growth: float,
+                     verify_optimum: bool, quick: bool, starts: int, seed: int) -> dict:
+    """Optimize ``objective`` on the surfaces with each ``limited`` response at most ``1 + growth``
+    times its baseline value (the surface's intercept); :func:`~mdo_rotor.api.optimum_summary`,
+    and the analysis at the optimum (``verified``, :func:`verify`) with ``verify_optimum``."""
+    space = _checked_space(surfaces, space_name)
+    rs = coded_surfaces(surfaces)
+    limits = {name: (1.0 + growth) * float(rs[name](np.zeros(space.size))) for name in limited}
+    search = optimize_on_surrogates({name: rs[name] for name in (objective, *limits)}, objective, space,
+                                    maximize=maximize, limits=limits, num_starts=starts, seed=seed)
+    result = {"problem": space_name, "space": space.name, **optimum_summary(search, rs, space, limits)}
+    if verify_optimum:
+        result["verified"] = verify(space.to_physical(result["coded"]), quick)
+    return json_ready(result)
+
+
 def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: bool = True, quick: bool = False,
                        starts: int = 8, seed: int = 0) -> dict:
-    """Eqs. 10-11 on the vibration space's surfaces: minimize J_v subject to
-    ``J_d1 <= J_d1^0`` and ``J_d2 <= J_d2^0`` (the surfaces' values at the baseline, i.e. the
-    baseline analysis, see :func:`fit_surfaces`), ``x in [-2, 2]^4``; SLSQP from the centre and
-    ``starts - 1`` seeded random points. ``objective``: the surface of ``log_J_v`` (default; the
-    same minimizer as J_v, and positive J_v predictions) or of ``J_v`` itself (the paper's Eq. 15
-    form, which here, as in the paper, predicts negative vibration).
-
-    Returns ``coded``, ``design`` (Table 2), ``design_change_percent``, ``at_bound``,
-    ``rs_prediction``, ``rs_change_percent``, ``rs_J_v_change_percent`` (the predicted J_v change,
-    from ``exp(log_J_v)`` for the default objective), ``active_constraints``, ``feasible``,
-    ``starts`` and, with ``verify_optimum``, ``verified`` (:func:`verify`: the analysis at the
-    optimum, with ``change_percent``; the paper's 15 % J_v reduction is such a value)."""
+    """Eqs. 10-11 on the vibration space's surfaces: minimize J_v with J_d1 and J_d2 at most their
+    baseline values, ``x in [-2, 2]^4``, SLSQP from the centre and ``starts - 1`` seeded points.
+    ``objective``: the surface of ``log_J_v`` (default; positive J_v predictions) or of ``J_v``
+    (the paper's Eq. 15 form, which predicts negative vibration here as in the paper). Returns
+    :func:`~mdo_rotor.api.optimum_summary` with ``rs_J_v_change_percent`` (the predicted J_v
+    change) and ``verified`` (the analysis at the optimum; the paper's -15 % is such a value)."""
     if objective not in ("log_J_v", "J_v"):
         raise ValueError(f"objective must be 'log_J_v' or 'J_v', got {objective!r}")
-    space = _checked_space(surfaces, "vibration")
-    rs = response_surfaces(surfaces)
-    limits = {name: float(rs[name](np.zeros(len(DESIGN_VARIABLES)))) for name in ("J_d1", "J_d2")}
-    search = optimize_on_surrogates({name: rs[name] for name in (objective, *limits)}, objective, space,
-                                    limits=limits, num_starts=starts, seed=seed)
-    report = _optimum_report("vibration", space, rs, search, limits, verify_optimum, quick)
+    report = _surface_optimum(surfaces, "vibration", objective, False, ("J_d1", "J_d2"), 0.0, verify_optimum, quick,
+                              starts, seed)
     report["objective"] = objective
-    predicted = report["rs_prediction"]
     if objective == "log_J_v":
-        change = predicted["log_J_v"] - report["rs_baseline"]["log_J_v"]
+        change = report["rs_prediction"]["log_J_v"] - report["rs_baseline"]["log_J_v"]
         report["rs_J_v_change_percent"] = 100.0 * (math.exp(change) - 1)
     else:
         report["rs_J_v_change_percent"] = report["rs_change_percent"]["J_v"]
@@ -285,17 +211,10 @@ def optimize_stability(surfaces, c: float | None = None, *, verify_optimum: bool
     ``x in [-1, 1]^4``, unconstrained (``c=None``) or with J_v, J_d1 and J_d2 at most ``(1 + c)``
     times their baseline values (``c`` a fraction: 0.05 for the paper's 5 %, Eq. 22). Returns
     as :func:`optimize_vibration`, with ``c``; ``verified["change_percent"]`` is a Table 5 row."""
-    space = _checked_space(surfaces, "stability")
-    if c is not None and (isinstance(c, bool) or not isinstance(c, (int, float)) or not math.isfinite(c) or c < 0):
-        raise ValueError(f"c is the allowed fractional growth of J_v, J_d1 and J_d2 (0.05 for 5 %), or None for "
-                         f"the unconstrained problem; got {c!r}")
-    rs = response_surfaces(surfaces)
-    zero = np.zeros(len(DESIGN_VARIABLES))
-    limits = {} if c is None else {name: (1.0 + c) * float(rs[name](zero)) for name in ("J_v", "J_d1", "J_d2")}
-    search = optimize_on_surrogates({name: rs[name] for name in ("lag_damping_percent", *limits)},
-                                    "lag_damping_percent", space, maximize=True, limits=limits, num_starts=starts,
-                                    seed=seed)
-    result = _optimum_report("stability", space, rs, search, limits, verify_optimum, quick)
+    c = fraction(c, "c", ALLOWANCE, allow_none=True)
+    result = _surface_optimum(surfaces, "stability", "lag_damping_percent", True,
+                              () if c is None else ("J_v", "J_d1", "J_d2"), c or 0.0, verify_optimum, quick,
+                              starts, seed)
     result["c"] = c
     return result
 

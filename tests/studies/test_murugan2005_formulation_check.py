@@ -146,8 +146,8 @@ def test_eq15_at_the_table_2_optimum_is_negative_and_indefinite(check):
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda m: m.optimise_stability(-0.05), "c: the allowed growth"),
-    (lambda m: m.optimise_stability("5 %"), "c: the allowed growth"),
+    (lambda m: m.optimise_stability(-0.05), "c: expected the allowed fractional growth"),
+    (lambda m: m.optimise_stability("5 %"), "c: expected the allowed fractional growth"),
     (lambda m: m.optimise_stability(0.05, constrained_responses=("J_s",)), "constrained_responses"),
     (lambda m: m.optimise_stability(0.05, num_starts=0), "num_starts"),
     (lambda m: m.optimise_stability(0.05, seed=-1), "seed"),

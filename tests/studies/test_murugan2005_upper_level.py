@@ -32,8 +32,19 @@ TABLE_3 = {design: [(m["type"], m["per_rev"], m["mode"]) for m in modes]
 def printed_surfaces(space):
     """The paper's surfaces (Eqs. 15-21, from the study's data file) in the layout of fit_surfaces."""
     names = {"J_s": "lag_damping_percent"}
-    return {"space": space, "surfaces": {names.get(name, name): {"coefficients": entry["coefficients"]}
-                                         for name, entry in paper.PUBLISHED["surfaces"][space].items()}}
+    return {"space": space, "coded_variables": ["x1", "x2", "x3", "x4"],
+            "surfaces": {names.get(name, name): {"coefficients": entry["coefficients"]}
+                         for name, entry in paper.PUBLISHED["surfaces"][space].items()}}
+
+
+def coded_to_physical(space, coded):
+    """``{variable: value}`` of coded ``x`` in the study's space (paper.design_space)."""
+    space = paper.design_space(space)
+    return space.as_dict(space.to_physical(coded))
+
+
+def physical_to_coded(space, design):
+    return paper.design_space(space).to_coded(design).tolist()
 
 
 # -- design spaces ----------------------------------------------------------------------------
@@ -43,43 +54,43 @@ def test_coded_transformations_are_the_papers():
     GJ = 0.0015 x3 + 0.00615 (0.0015375 exactly, printed to 4 decimals), m = 0.05 x4 + 1; the
     stability space +-25 % of every variable, mass 0.25 x4 + 1 (digest 1.5)."""
     for space, mass_scale in (("vibration", 0.05), ("stability", 0.25)):
-        lower = ul.coded_to_physical(space, [-1, -1, -1, -1])
-        upper = ul.coded_to_physical(space, [1, 1, 1, 1])
+        lower = coded_to_physical(space, [-1, -1, -1, -1])
+        upper = coded_to_physical(space, [1, 1, 1, 1])
         scales = [0.5 * (upper[name] - lower[name]) for name in ul.DESIGN_VARIABLES]
         assert scales[:2] == pytest.approx([0.0027, 0.0067], abs=1e-15)
         assert round(scales[2], 4) == 0.0015 and scales[2] == pytest.approx(0.25 * 0.00615, rel=1e-12)
         assert scales[3] == pytest.approx(mass_scale, rel=1e-12)
-        assert list(ul.coded_to_physical(space, [0, 0, 0, 0]).values()) == pytest.approx(TABLE_1, rel=1e-15)
+        assert list(coded_to_physical(space, [0, 0, 0, 0]).values()) == pytest.approx(TABLE_1, rel=1e-15)
     assert ul.design_space("vibration").bound == 2.0 and ul.design_space("stability").bound == 1.0
     x = [0.3, -1.7, 1.2, -0.4]
-    assert ul.physical_to_coded("vibration", ul.coded_to_physical("vibration", x)) == pytest.approx(x, rel=1e-12)
+    assert physical_to_coded("vibration", coded_to_physical("vibration", x)) == pytest.approx(x, rel=1e-12)
 
 
 def test_table_2_and_5_designs_from_their_coded_vertices():
     """Table 2 (0.0062, 0.0134, 0.0033, 1.0999) is the coded (-1.70, -2.00, -1.85, 2.00) of the
     vibration space (digest 1.5); the unconstrained stability optimum (0.0081, 0.0335, 0.0046,
     0.75) is the vertex (-1, 1, -1, -1); Table 5's rows have EI_y and EI_z on the bounds -1, +1."""
-    table_2 = ul.coded_to_physical("vibration", [-1.70, -2.00, -1.85, 1.998])
+    table_2 = coded_to_physical("vibration", [-1.70, -2.00, -1.85, 1.998])
     assert [round(v, 4) for v in table_2.values()] == [0.0062, 0.0134, 0.0033, 1.0999]
-    vertex = ul.coded_to_physical("stability", [-1, 1, -1, -1])
+    vertex = coded_to_physical("stability", [-1, 1, -1, -1])
     assert [round(v, 4) for v in vertex.values()] == [0.0081, 0.0335, 0.0046, 0.75]
     for label in ("stability_c05", "stability_c10", "stability_c15", "stability_c20", "stability_c25"):
-        coded = ul.physical_to_coded("stability", paper.printed_design(label))
+        coded = physical_to_coded("stability", paper.printed_design(label))
         assert coded[:2] == pytest.approx([-1.0, 1.0], abs=0.02)       # 4-digit rounding of EI_y, EI_z
         assert -1.0 < coded[2] < -0.5 and 0.5 < coded[3] < 0.75
 
 
 def test_bad_designs_and_spaces_are_refused():
     with pytest.raises(ValueError, match="unknown design space 'hover'"):
-        ul.coded_to_physical("hover", [0, 0, 0, 0])
+        coded_to_physical("hover", [0, 0, 0, 0])
     with pytest.raises(ValueError, match="must have 4 values"):
-        ul.coded_to_physical("vibration", [0, 0, 0])
+        coded_to_physical("vibration", [0, 0, 0])
     with pytest.raises(ValueError, match="must be finite"):
-        ul.physical_to_coded("vibration", [0.01, np.nan, 0.006, 1.0])
+        physical_to_coded("vibration", [0.01, np.nan, 0.006, 1.0])
     with pytest.raises(ValueError, match="GJ_nd are not"):
-        ul.physical_to_coded("vibration", [0.01, 0.02, -0.006, 1.0])
+        physical_to_coded("vibration", [0.01, 0.02, -0.006, 1.0])
     with pytest.raises(ValueError, match="missing \\['mass_nd'\\]"):
-        ul.physical_to_coded("vibration", {"EI_flap_nd": 0.01, "EI_lag_nd": 0.02, "GJ_nd": 0.006})
+        physical_to_coded("vibration", {"EI_flap_nd": 0.01, "EI_lag_nd": 0.02, "GJ_nd": 0.006})
     with pytest.raises(ValueError, match="'stability' design space"):
         ul.optimize_vibration(printed_surfaces("stability"), verify_optimum=False)
     with pytest.raises(ValueError, match="fractional growth"):
@@ -93,7 +104,7 @@ def test_bad_designs_and_spaces_are_refused():
 def test_load_reference_of_table_1():
     """m0 Omega^2 R^2 = m0 V_tip^2 and m0 Omega^2 R^3 of Table 1 (6.46 kg/m, 198.12 m/s, 4.94 m):
     253,565 N and 1.25261e6 N m (digest 1.2 rounds them to 253,520 N and 1.2524e6 N m)."""
-    force, moment = ul.load_reference()
+    force, moment = ul.REFERENCE_SCALES["force"], ul.REFERENCE_SCALES["moment"]
     assert force == pytest.approx(6.46 * 198.12**2, rel=1e-12)
     assert moment == pytest.approx(6.46 * 198.12**2 * 4.94, rel=1e-12)
     assert force == pytest.approx(253520.0, rel=5e-4) and moment == pytest.approx(1.2524e6, rel=5e-4)
@@ -109,7 +120,7 @@ def baseline():
 @pytest.fixture(scope="module")
 def paper_optima():
     return {label: ul.verify(paper.printed_design(label) if label != "stability_unconstrained"
-                             else list(ul.coded_to_physical("stability", [-1, 1, -1, -1]).values()), quick=True)
+                             else list(coded_to_physical("stability", [-1, 1, -1, -1]).values()), quick=True)
             for label in paper.OPTIMA}
 
 

@@ -275,6 +275,17 @@ class QuadraticResponseSurface(Surrogate):
         _, _, quadratic = self._split()
         return 2.0 * quadratic / np.outer(self.half_range, self.half_range)
 
+    def definiteness(self) -> str:
+        """``"positive definite"`` (a unique minimum), ``"negative definite"`` (a unique
+        maximum), ``"indefinite"`` (a saddle) or ``"semidefinite"``, from the eigenvalues of
+        :meth:`hessian` (exact zeros count as neither sign)."""
+        eigenvalues = np.linalg.eigvalsh(self.hessian())
+        if np.all(eigenvalues > 0.0):
+            return "positive definite"
+        if np.all(eigenvalues < 0.0):
+            return "negative definite"
+        return "indefinite" if np.any(eigenvalues > 0.0) and np.any(eigenvalues < 0.0) else "semidefinite"
+
     def recoded(self, center=None, half_range=None) -> QuadraticResponseSurface:
         """The same function in another coding ``z' = (x - center)/half_range``: with
         ``z = a + s z'``, ``a = (center - c)/h``, ``s = half_range/h``, Eq. (1) becomes

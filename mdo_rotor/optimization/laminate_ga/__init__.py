@@ -38,8 +38,8 @@ the refinement of breadth and height).
 
 Public entry points: :func:`laminate_design_problem` (the problem with its seeded GA driver),
 :func:`run_laminate_design` (several seeded runs, the best design, its stiffness errors and the
-convergence history) and the helpers :func:`ply_codes`, :func:`wall_layup`,
-:func:`num_groups_for`.
+convergence history), :func:`evaluate_laminate_design` (a given box beam in the same model) and
+the helpers :func:`ply_codes`, :func:`wall_layup`, :func:`num_groups_for`.
 """
 
 from .driver import LaminateGADriver
@@ -48,22 +48,27 @@ from .layup import (
     FIXED_OUTER_PLIES,
     PLY_ANGLE_CHOICES,
     PLY_GROUPS,
+    group_counts,
     num_groups_for,
     ply_codes,
+    ply_counts,
     wall_layup,
 )
 from .mismatch import STIFFNESS_NAMES, StiffnessMismatchComp, validate_targets
 from .problem import (
+    DESIGN_FIELDS,
     DESIGN_VARIABLES,
     REQUIRED_SETTINGS,
     LaminateDesign,
+    evaluate_laminate_design,
     laminate_design_problem,
     refine_dimensions,
     run_laminate_design,
 )
 
 __all__ = [
-    "ANGLE_TOLERANCE", "DESIGN_VARIABLES", "FIXED_OUTER_PLIES", "PLY_ANGLE_CHOICES", "PLY_GROUPS", "REQUIRED_SETTINGS",
-    "STIFFNESS_NAMES", "LaminateDesign", "LaminateGADriver", "StiffnessMismatchComp", "laminate_design_problem",
-    "num_groups_for", "ply_codes", "refine_dimensions", "run_laminate_design", "validate_targets", "wall_layup",
+    "ANGLE_TOLERANCE", "DESIGN_FIELDS", "DESIGN_VARIABLES", "FIXED_OUTER_PLIES", "PLY_ANGLE_CHOICES", "PLY_GROUPS",
+    "REQUIRED_SETTINGS", "STIFFNESS_NAMES", "LaminateDesign", "LaminateGADriver", "StiffnessMismatchComp",
+    "evaluate_laminate_design", "group_counts", "laminate_design_problem", "num_groups_for", "ply_codes", "ply_counts",
+    "refine_dimensions", "run_laminate_design", "validate_targets", "wall_layup",
 ]

@@ -22,10 +22,14 @@ from ...components.structures.discrete_box_beam_comp import DiscreteBoxBeamComp
 from ...specs import OrthotropicMaterial, load
 from ...utils.checks import count
 from .driver import LaminateGADriver
-from .layup import FIXED_OUTER_PLIES, PLY_ANGLE_CHOICES, PLY_GROUPS, num_groups_for, ply_codes, wall_layup
+from .layup import (FIXED_OUTER_PLIES, PLY_ANGLE_CHOICES, PLY_GROUPS, group_counts, num_groups_for, ply_codes,
+                    wall_layup)
 from .mismatch import STIFFNESS_NAMES, StiffnessMismatchComp, validate_targets
 
 DESIGN_VARIABLES = ("ply_choice", "width", "height")
+# The LaminateDesign fields that describe a design (what evaluate_laminate_design returns)
+DESIGN_FIELDS = ("group_angles", "ply_choice", "ply_angles", "width", "height", "stiffness", "targets",
+                 "relative_errors", "objective", "box_mass_per_length", "nonstructural_mass_per_length")
 
 # The settings without defaults, and what each one is (for the error when one is missing).
 REQUIRED_SETTINGS = {
@@ -213,10 +217,14 @@ class LaminateDesign:
     num_evaluations: int
     seed: int
 
+    def evaluation(self) -> dict:
+        """The fields that describe the design (:data:`DESIGN_FIELDS`), as
+        :func:`evaluate_laminate_design` returns them for a given box beam."""
+        return {field: getattr(self, field) for field in DESIGN_FIELDS}
+
     def group_counts(self) -> dict:
-        """Number of ply groups of each kind, ``{0.0: n_0, 45.0: n_45, 90.0: n_90}``: the stacking
-        order and the sign of a +-45 pair do not change the stiffness of balanced walls."""
-        return {kind: sum(1 for theta in self.group_angles if abs(theta) == kind) for kind in (0.0, 45.0, 90.0)}
+        """Number of ply groups of each kind (:func:`~.layup.group_counts`)."""
+        return group_counts(self.group_angles)
 
 
 def run_laminate_design(targets, material, *, plies_per_wall: int | None = None,
@@ -256,11 +264,7 @@ def run_laminate_design(targets, material, *, plies_per_wall: int | None = None,
                     height_bounds=height_bounds)
     count(num_runs, "num_runs", 1)
     count(seed, "seed", 0, 2**32 - num_runs)
-    if target_mass_per_length is not None and not (isinstance(target_mass_per_length, int | float | np.floating)
-                                                   and np.isfinite(target_mass_per_length)
-                                                   and target_mass_per_length > 0.0):
-        raise ValueError(f"target_mass_per_length: must be a positive mass per length in kg/m, "
-                         f"got {target_mass_per_length!r}")
+    _check_target_mass(target_mass_per_length)
     problem = laminate_design_problem(targets, material, plies_per_wall=plies_per_wall, ply_thickness=ply_thickness,
                                       width_bounds=width_bounds, height_bounds=height_bounds, seed=seed,
                                       pop_size=pop_size, max_gen=max_gen, Pc=Pc, Pm=Pm, bits=bits,
@@ -288,32 +292,65 @@ def run_laminate_design(targets, material, *, plies_per_wall: int | None = None,
     for name, value in best[1].items():
         problem.set_val(name, value)
     problem.run_model()
-    design = _design_of(problem)
+    design = _design_of(problem, target_mass_per_length)
     problem.cleanup()
-    nonstructural = None
-    if target_mass_per_length is not None:
-        nonstructural = float(target_mass_per_length) - design["box_mass_per_length"]
-        if nonstructural < 0.0:
-            warnings.warn(f"run_laminate_design: the box walls ({design['box_mass_per_length']:.4g} kg/m) "
-                          f"exceed the target mass per length ({target_mass_per_length:.4g} kg/m)", stacklevel=2)
-    return LaminateDesign(**design, nonstructural_mass_per_length=nonstructural, ga_objective=min(ga_objectives),
-                          refined=refine, history=np.array(history), history_mean=np.array(history_mean),
-                          run_objectives=tuple(run_objectives), num_evaluations=evaluations, seed=int(seed))
+    return LaminateDesign(**design, ga_objective=min(ga_objectives), refined=refine, history=np.array(history),
+                          history_mean=np.array(history_mean), run_objectives=tuple(run_objectives),
+                          num_evaluations=evaluations, seed=int(seed))
 
 
-def _design_of(problem: om.Problem) -> dict:
-    """The current design of a :func:`laminate_design_problem` problem as LaminateDesign fields."""
+def evaluate_laminate_design(targets, material, group_angles, width: float, height: float, *,
+                             target_mass_per_length: float | None = None, **settings) -> dict:
+    """A given box beam in the model of :func:`laminate_design_problem`: ``group_angles``
+    (theta_2..theta_(n+1) of Eq. (25), deg; 45 stands for a +-45 pair), outer ``width`` and
+    ``height`` (m), and ``settings`` (``plies_per_wall``, ``ply_thickness``, ``width_bounds``,
+    ``height_bounds``: as for :func:`laminate_design_problem`).
+
+    Returns
+    -------
+    dict
+        The fields of :class:`LaminateDesign` that describe a design (``group_angles`` to
+        ``nonstructural_mass_per_length``, :data:`DESIGN_FIELDS`), without the search's.
+    """
+    _check_target_mass(target_mass_per_length)
+    problem = laminate_design_problem(targets, material, initial_group_angles=group_angles, **settings)
+    problem.setup()
+    problem.set_val("width", [width], units="m")
+    problem.set_val("height", [height], units="m")
+    problem.run_model()
+    design = _design_of(problem, target_mass_per_length)
+    problem.cleanup()
+    return design
+
+
+def _check_target_mass(target_mass_per_length):
+    if target_mass_per_length is not None and not (isinstance(target_mass_per_length, int | float | np.floating)
+                                                   and np.isfinite(target_mass_per_length)
+                                                   and target_mass_per_length > 0.0):
+        raise ValueError(f"target_mass_per_length: must be a positive mass per length in kg/m, "
+                         f"got {target_mass_per_length!r}")
+
+
+def _design_of(problem: om.Problem, target_mass_per_length: float | None) -> dict:
+    """The current design of a :func:`laminate_design_problem` problem as the LaminateDesign fields
+    of :data:`DESIGN_FIELDS`; the non-structural mass that makes up ``target_mass_per_length``
+    (kg/m), None without one (a warning when the walls alone exceed it)."""
     codes = tuple(int(code) for code in np.asarray(problem.get_val("ply_choice")).astype(int))
     group_angles = tuple(PLY_ANGLE_CHOICES[code] for code in codes)
     stiffness = {name: float(problem.get_val(name)[0]) for name in STIFFNESS_NAMES}
     targets = {name: float(problem.get_val(f"{name}_target")[0]) for name in STIFFNESS_NAMES}
+    box_mass = float(problem.get_val("mass_per_length")[0])
+    nonstructural = None if target_mass_per_length is None else float(target_mass_per_length) - box_mass
+    if nonstructural is not None and nonstructural < 0.0:
+        warnings.warn(f"the box walls ({box_mass:.4g} kg/m) exceed the target mass per length "
+                      f"({target_mass_per_length:.4g} kg/m)", stacklevel=3)
     return {"group_angles": group_angles, "ply_choice": codes, "ply_angles": wall_layup(group_angles),
             "width": float(problem.get_val("width", units="m")[0]),
             "height": float(problem.get_val("height", units="m")[0]),
             "stiffness": stiffness, "targets": targets,
             "relative_errors": {name: (stiffness[name] - targets[name]) / targets[name] for name in STIFFNESS_NAMES},
             "objective": float(problem.get_val("stiffness_mismatch")[0]),
-            "box_mass_per_length": float(problem.get_val("mass_per_length")[0])}
+            "box_mass_per_length": box_mass, "nonstructural_mass_per_length": nonstructural}
 
 
 def refine_dimensions(problem: om.Problem) -> int:

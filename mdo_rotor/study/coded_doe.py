@@ -1,0 +1,66 @@
+"""Designs of experiments over a coded design space and the response surfaces fitted to them:
+the run (recorded, a failed case kept as failed), its cases in coded and physical values, the
+quadratic surfaces (Eq. 5 of seed 002) fitted in the coded variables, and those surfaces rebuilt
+from a fit summary (``results.json``) for optimization and plots."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..components.surrogates.recorded_cases import fit_recorded_cases
+from ..components.surrogates.response_surface import QuadraticResponseSurface
+from ..optimization.doe import CaseStatusDOEDriver
+from .cases import read_recorded_cases, run_recorded_doe, surface_summary
+from .design_space import CodedDesignSpace
+
+
+def run_coded_doe(problem, space: CodedDesignSpace, generator, recorder_path, recorded, responses, *,
+                  vectors=(), prepare=None, level: float = 1.0) -> dict:
+    """Run ``generator`` (an OpenMDAO DOE generator) on the not yet set-up ``problem`` with the
+    variables of ``space`` as design variables bounded at coded ``+-level`` (``level=1`` maps a
+    :class:`~mdo_rotor.optimization.doe.CentralCompositeGenerator`'s factorial points to them),
+    recorded by :class:`~mdo_rotor.optimization.doe.CaseStatusDOEDriver` in ``recorder_path``
+    (the ``recorded`` outputs; a failed analysis is recorded as failed and the run goes on).
+
+    Returns ``space``, ``recorder_path`` (absolute), ``cases`` (:func:`read_recorded_cases` of
+    ``responses`` and ``vectors``, each with its ``coded`` point), ``num_failed``, ``seconds``."""
+    path = Path(recorder_path).resolve()
+    space.add_design_vars(problem.model, level=level)
+    seconds = run_recorded_doe(problem, CaseStatusDOEDriver(generator), path, recorded, prepare=prepare)
+    cases = read_recorded_cases(path, space.variables, responses, vectors=vectors)
+    for case in cases:
+        case["coded"] = space.to_coded(case["design"]).round(12).tolist()
+    return {"space": space.name, "recorder_path": str(path), "cases": cases,
+            "num_failed": sum(not case["success"] for case in cases), "seconds": seconds}
+
+
+def fit_coded_surfaces(recorder_path, space: CodedDesignSpace, responses) -> dict:
+    """Quadratic response surfaces of ``responses`` in the coded variables of ``space``, fitted
+    on the successful cases of a recording (:func:`~mdo_rotor.api.fit_recorded_cases`).
+
+    Returns ``space``, ``coded_variables`` (``"x1 = name"``, ...), ``coefficient_names`` (b0,
+    b1..bn, the interactions, the squares), ``surfaces`` (per response:
+    :func:`surface_summary` and ``unit_leverage_cases``, the cases that cannot be left out),
+    ``used_cases`` and ``skipped_cases`` (name and reason)."""
+    coding = {name: (center, scale) for name, center, scale in zip(space.variables, space.center, space.scale)}
+    fit = fit_recorded_cases(str(recorder_path), inputs=list(space.variables), responses=list(responses),
+                             coding=coding)
+    surfaces = {name: {**surface_summary(fit[name]), "unit_leverage_cases": [
+        fit.used_cases[i] for i in fit[name].statistics.unit_leverage_cases]} for name in responses}
+    return {"space": space.name, "coded_variables": [f"x{i + 1} = {n}" for i, n in enumerate(space.variables)],
+            "coefficient_names": fit[responses[0]].coefficient_names, "surfaces": surfaces,
+            "used_cases": list(fit.used_cases),
+            "skipped_cases": [{"name": case.name, "reason": case.reason} for case in fit.skipped_cases]}
+
+
+def coded_surfaces(fit: dict) -> dict:
+    """``{response: QuadraticResponseSurface}`` in the coded vector input ``x`` from a
+    :func:`fit_coded_surfaces` result (or any dict of its layout with ``coefficients``), as
+    :func:`~mdo_rotor.api.optimize_on_surrogates` takes them."""
+    try:
+        entries, size = fit["surfaces"], len(fit["coded_variables"])
+    except (KeyError, TypeError):
+        raise ValueError("expected a fit_coded_surfaces result: a dict with 'surfaces' and 'coded_variables'") \
+            from None
+    return {name: QuadraticResponseSurface(entry["coefficients"], [("x", size)], name=name)
+            for name, entry in entries.items()}
