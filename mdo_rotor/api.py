@@ -59,14 +59,16 @@ from .specs import (
     load,
     load_with_info,
 )
-from .utils.checks import choice, choices, count, fraction, named_values
+from .utils.checks import choice, choices, count, fraction, named_values, positive, with_overrides
 from .study.baseline import BaselineAnalysis
-from .study.coded_doe import coded_surfaces, fit_coded_surfaces, run_coded_doe
+from .study.coded_doe import coded_surfaces, fit_coded_surfaces, optimize_on_fit, run_coded_doe
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
-from .study.comparison import Comparison, comparison_table, markdown_table, number, printed_agreement
+from .study.comparison import (Comparison, comparison_table, markdown_table, nondecreasing, number, paired_cells,
+                               printed_agreement, trend_agreement)
+from .study.report import Figure, Section, Table, render_markdown
 from .study.figures import convergence_plot, figure_file, grouped_bars, surface_slice, write_n2
 from .study.design_space import CodedDesignSpace, percent_change
-from .study.output import StudyOutput, Timings, json_ready, study_output
+from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
 from .study.published import read_published
 from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
 from .study.registry import Study, available_studies, find_study
@@ -76,8 +78,9 @@ from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, op
 __all__ = [
     "BaselineAnalysis",
     "surface_slice", "write_n2", "convergence_plot", "figure_file", "grouped_bars",
-    "choice", "choices", "count", "fraction", "named_values",
-    "coded_surfaces", "fit_coded_surfaces", "run_coded_doe",
+    "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
+    "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe",
+    "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
     "hub_load_amplitudes", "mode_table", "modes_of_kind", "evaluate_laminate_design", "group_counts", "ply_counts",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",
@@ -93,7 +96,8 @@ __all__ = [
     "QuadraticResponseSurface", "read_published", "read_recorded_cases", "ResponseSurfaceComp",
     "RotorPerformanceGroup", "RotorSpec", "run_analysis", "run_global_criterion", "run_ks_cycles",
     "run_laminate_design", "run_recorded_doe", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "start_points",
-    "StrainANN", "StrainANNComp", "Study", "study_output", "StudyOutput", "surface_summary", "SurrogateComp",
+    "StrainANN", "StrainANNComp", "Study", "study_arguments", "study_output", "StudyOutput", "surface_summary",
+    "SurrogateComp",
     "SurrogateSearch", "TabulatedAirfoil", "TaperedChordComp", "Timings", "train_strain_ann", "TrimmedRotorGroup",
     "TrimmedVehicleGroup", "TwoCellBladeComp", "TwoCellBoxSection", "UniformBladeComp", "validate_strain_ann",
     "VehicleSpec", "wall_layup",

@@ -1,17 +1,21 @@
 """Designs of experiments over a coded design space and the response surfaces fitted to them:
 the run (recorded, a failed case kept as failed), its cases in coded and physical values, the
-quadratic surfaces (Eq. 5 of seed 002) fitted in the coded variables, and those surfaces rebuilt
-from a fit summary (``results.json``) for optimization and plots."""
+quadratic surfaces (Eq. 5 of seed 002) fitted in the coded variables, those surfaces rebuilt
+from a fit summary (``results.json``) for optimization and plots, and the optimum on them with
+constraints relative to the baseline."""
 
 from __future__ import annotations
 
 from pathlib import Path
+
+import numpy as np
 
 from ..components.surrogates.recorded_cases import fit_recorded_cases
 from ..components.surrogates.response_surface import QuadraticResponseSurface
 from ..optimization.doe import CaseStatusDOEDriver
 from .cases import read_recorded_cases, run_recorded_doe, surface_summary
 from .design_space import CodedDesignSpace
+from .surrogate_search import optimize_on_surrogates, optimum_summary
 
 
 def run_coded_doe(problem, space: CodedDesignSpace, generator, recorder_path, recorded, responses, *,
@@ -64,3 +68,27 @@ def coded_surfaces(fit: dict) -> dict:
             from None
     return {name: QuadraticResponseSurface(entry["coefficients"], [("x", size)], name=name)
             for name, entry in entries.items()}
+
+
+def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maximize: bool = False, limited=(),
+                    growth: float = 0.0, num_starts: int = 8, seed: int = 0, verify=None) -> dict:
+    """The optimum of ``objective`` on the surfaces of a :func:`fit_coded_surfaces` result of
+    ``space``, with each ``limited`` response at most ``1 + growth`` times its value at the
+    centre (the baseline design, where the fit's intercept lies), by
+    :func:`~mdo_rotor.api.optimize_on_surrogates` from ``num_starts`` starts.
+
+    Returns ``space`` and :func:`~mdo_rotor.api.optimum_summary`; with ``verify`` (a function of
+    the physical design, such as the analysis) also ``verified``, its result at the optimum. A fit
+    of another space is refused."""
+    fitted_space = fit.get("space") if isinstance(fit, dict) else None
+    if fitted_space != space.name:
+        raise ValueError(f"these response surfaces are of the {fitted_space!r} design space; this problem needs "
+                         f"the {space.name!r} space's")
+    surfaces = coded_surfaces(fit)
+    limits = {name: (1.0 + growth) * float(surfaces[name](np.zeros(space.size))) for name in limited}
+    search = optimize_on_surrogates({name: surfaces[name] for name in (objective, *limits)}, objective, space,
+                                    maximize=maximize, limits=limits, num_starts=num_starts, seed=seed)
+    result = {"space": space.name, **optimum_summary(search, surfaces, space, limits)}
+    if verify is not None:
+        result["verified"] = verify(space.to_physical(result["coded"]))
+    return result

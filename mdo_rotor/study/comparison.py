@@ -2,8 +2,10 @@
 
 A study's report puts every published table beside ours. :func:`markdown_table` writes any
 table; :func:`comparison_table` the standard "quantity / ours / paper / difference / reason"
-layout; :func:`printed_agreement` tells whether a found design rounds to the digits a paper
-printed (``"0.0050"`` has four decimals: a match is within half a unit of the fourth).
+layout; :func:`paired_cells` interleaves ours and the paper's in one row; :func:`trend_agreement`
+says which of a paper's trends ours share; :func:`printed_agreement` tells whether a found design
+rounds to the digits a paper printed (``"0.0050"`` has four decimals: a match is within half a
+unit of the fourth).
 """
 
 from __future__ import annotations
@@ -55,6 +57,32 @@ def comparison_table(rows) -> list:
     """Markdown lines of :class:`Comparison` rows: quantity, ours, paper, difference, reason."""
     return markdown_table(("quantity", "ours", "paper", "difference", "reason for the difference"),
                           (row.cells() for row in rows))
+
+
+def paired_cells(ours: dict, paper: dict, keys, template: str = "{:+.2f}") -> list:
+    """Table cells ``ours[k], paper[k]`` for each of ``keys`` in turn, each formatted with
+    ``template`` (``-`` for a missing or None value): the "ours / paper" column pairs of a
+    published table reproduced."""
+    def cell(values, key):
+        value = values.get(key)
+        return "-" if value is None or (isinstance(value, float) and not np.isfinite(value)) \
+            else template.format(value)
+    return [cell(values, key) for key in keys for values in (ours, paper)]
+
+
+def nondecreasing(values) -> bool:
+    """Whether ``values`` never fall from one entry to the next (a trend that rises, or holds)."""
+    return all(later >= earlier for earlier, later in zip(values, values[1:]))
+
+
+def trend_agreement(trends, source: str = "the source") -> str:
+    """One phrase on a paper's trends: ``trends`` are ``(holds, as_in_the_paper, otherwise)``
+    triples (whether ours shows the trend, and the two phrasings); returns "as in <source>: ...;
+    unlike <source>: ..." with each phrase where it belongs."""
+    same = [yes for holds, yes, _ in trends if holds]
+    differ = [no for holds, _, no in trends if not holds]
+    return (f"as in {source}: {', '.join(same) or 'none of its trends'}; "
+            f"unlike {source}: {', '.join(differ) or 'nothing'}")
 
 
 def printed_digits(values) -> tuple[np.ndarray, list[int]]:

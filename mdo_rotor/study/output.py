@@ -18,6 +18,7 @@ from another run.
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import tempfile
@@ -151,3 +152,14 @@ class Timings(dict):
 def study_output(folder: Path) -> StudyOutput:
     """Open ``folder`` for a study run; see the module docstring."""
     return StudyOutput(folder)
+
+
+def study_arguments(argv, description: str, default_out, quick_help: str) -> argparse.Namespace:
+    """The command line every study's ``run.main(argv)`` takes (what ``mdo-rotor study run``
+    passes): ``--quick`` (``quick_help`` says what it shortens) and ``--out DIR`` (a Path;
+    default ``default_out``, a folder name or None)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--quick", action="store_true", help=quick_help)
+    parser.add_argument("--out", type=Path, default=None if default_out is None else Path(default_out),
+                        help=f"output folder (default {default_out or 'none: print only'})")
+    return parser.parse_args(argv)

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..utils.checks import count
+
 HUB_LOAD_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")      # X aft, Y to the advancing side, Z up
 
 
@@ -16,6 +18,8 @@ def mode_table(problem, mode_types) -> list:
     ``damping_percent`` (``-100 alpha/omega``; None for a real root)."""
     vacuum = problem.get_val("frequencies_per_rev")
     sigma, omega = problem.get_val("real_part_per_rev"), problem.get_val("frequency_per_rev")
+    if len(mode_types) != len(vacuum):
+        raise ValueError(f"mode_types: expected one type per mode ({len(vacuum)}), got {len(mode_types)}")
     return [{"mode_number": rank + 1, "type": mode_types[k], "frequency_per_rev": float(vacuum[k]),
              "floquet_frequency_per_rev": float(omega[k]), "real_part_per_rev": float(sigma[k]),
              "damping_percent": float(-100.0 * sigma[k] / omega[k]) if omega[k] > 0 else None}
@@ -32,6 +36,7 @@ def hub_load_amplitudes(problem, harmonic: int, force_reference: float = 1.0,
     """The ``harmonic``/rev fixed-frame hub load amplitudes ``Fx, Fy, Fz`` over
     ``force_reference`` (N) and ``Mx, My, Mz`` over ``moment_reference`` (N*m), from the
     model's ``hub_loads_nrev`` (N and N*m; X aft, Y to the advancing side, Z up)."""
-    amplitudes = problem.get_val("hub_loads_nrev")[harmonic]
+    loads = problem.get_val("hub_loads_nrev")
+    amplitudes = loads[count(harmonic, "harmonic", 0, len(loads) - 1)]
     scales = (force_reference,) * 3 + (moment_reference,) * 3
     return {name: float(a / scale) for name, a, scale in zip(HUB_LOAD_NAMES, amplitudes, scales)}

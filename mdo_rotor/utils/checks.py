@@ -1,6 +1,6 @@
 """Input checks of library and study functions: named values, choices from a list, counts,
-non-negative fractions. Each raises a ValueError whose message starts with the argument's label
-and says what was expected."""
+positive numbers and non-negative fractions, settings with overrides. Each raises a ValueError
+whose message starts with the argument's label and says what was expected."""
 
 from __future__ import annotations
 
@@ -10,8 +10,14 @@ import numpy as np
 
 
 def is_number(value) -> bool:
-    """A real number that is not a bool (numpy scalars included)."""
-    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
+    """A real number that is not a bool (numpy scalars included) and that a float can hold."""
+    if not isinstance(value, int | float | np.integer | np.floating) or isinstance(value, bool):
+        return False
+    try:
+        float(value)
+    except OverflowError:
+        return False
+    return True
 
 
 def named_values(values, names, label: str, *, positive: bool = False, what: str = "value") -> dict:
@@ -74,3 +80,18 @@ def fraction(value, label: str, what: str = "a non-negative fraction", allow_non
         alternative = " or None" if allow_none else ""
         raise ValueError(f"{label}: expected {what}{alternative}, got {value!r}")
     return float(value)
+
+
+def positive(value, label: str, what: str = "a positive number") -> float:
+    """``value`` as a float if it is a finite number > 0 (``what`` says what it means)."""
+    if not (is_number(value) and np.isfinite(value) and value > 0.0):
+        raise ValueError(f"{label}: expected {what}, got {value!r}")
+    return float(value)
+
+
+def with_overrides(defaults: Mapping, overrides: Mapping | None, label: str) -> dict:
+    """``defaults`` updated with ``overrides`` (None for none), refusing names ``defaults`` lacks."""
+    unknown = sorted(set(overrides or {}) - set(defaults))
+    if unknown:
+        raise ValueError(f"{label}: unknown settings {unknown}; the settings are {sorted(defaults)}")
+    return {**defaults, **(overrides or {})}

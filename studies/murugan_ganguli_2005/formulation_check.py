@@ -9,7 +9,7 @@ import dataclasses
 
 import numpy as np
 
-from mdo_rotor.api import QuadraticResponseSurface, fraction, optimize_on_surrogates, printed_agreement
+from mdo_rotor.api import QuadraticResponseSurface, fraction, optimize_on_surrogates, positive, printed_agreement
 
 from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, NAMES, OPTIMA, PUBLISHED, SPACES, TABLE_5, printed_surfaces
 
@@ -105,13 +105,12 @@ def minimise_vibration_surface(bound: float = SPACES["vibration"].bound, *, num_
     Eqs. (16)-(17) at most their baseline values, in the coded box ``[-bound, bound]^4``.
 
     Returns ``coded_optimum``, ``optimum`` (physical), ``rs_values`` and ``rs_percent_change``."""
-    if not (isinstance(bound, int | float) and np.isfinite(bound) and bound > 0.0):
-        raise ValueError(f"bound: the coded half-width must be positive, got {bound!r}")
+    bound = positive(bound, "bound", "a positive coded half-width")
     surfaces = printed_surfaces("vibration")
-    space = dataclasses.replace(SPACES["vibration"], bound=float(bound), scale=tuple(surfaces["J_v"].half_range))
+    space = dataclasses.replace(SPACES["vibration"], bound=bound, scale=tuple(surfaces["J_v"].half_range))
     limits = {name: surfaces[name].coefficients[0] for name in ("J_d1", "J_d2")}
     best = _search(surfaces, "J_v", False, limits, space, num_starts, seed)
-    return {"bound": float(bound), "coded_optimum": [float(v) for v in best["coded"]],
+    return {"bound": bound, "coded_optimum": [float(v) for v in best["coded"]],
             "optimum": _named(surfaces["J_v"].physical(best["coded"])),
             "rs_values": best["values"], "rs_percent_change": _percent_changes(surfaces, best["values"]),
             "num_starts": best["num_starts"], "num_at_best": best["num_at_best"]}

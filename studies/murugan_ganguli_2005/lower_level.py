@@ -11,7 +11,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from mdo_rotor.api import (choice, choices, count, evaluate_laminate_design, group_counts, load, named_values,
-                           ply_counts, run_laminate_design)
+                           ply_counts, run_laminate_design, with_overrides)
 
 from .paper import BOX_BEAM_TABLES as PUBLISHED_TABLES
 from .paper import PUBLISHED
@@ -75,12 +75,7 @@ def _box_problem(material: str) -> dict:
 
 
 def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
-    settings = {**GA_SETTINGS, **(QUICK_SEARCH if quick else FULL_SEARCH)}
-    unknown = set(overrides or {}) - set(settings)
-    if unknown:
-        raise ValueError(f"search: unknown settings {sorted(unknown)}; the settings are {sorted(settings)}")
-    settings.update(overrides or {})
-    return settings
+    return with_overrides({**GA_SETTINGS, **(QUICK_SEARCH if quick else FULL_SEARCH)}, overrides, "search")
 
 
 def _box_result(targets: dict, design: dict, material: str) -> dict:

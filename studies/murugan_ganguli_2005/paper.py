@@ -4,10 +4,9 @@ the Table 1 baseline, the two coded design spaces, the printed surfaces (Eqs. 15
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-from mdo_rotor.api import CodedDesignSpace, QuadraticResponseSurface, read_published
+from mdo_rotor.api import CodedDesignSpace, QuadraticResponseSurface, positive, read_published
 
 PUBLISHED = read_published(Path(__file__).with_name("published_tables.yaml"))
 DESIGN_VARIABLES = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")    # EI_y, EI_z, GJ / (m0 Omega^2 R^4), m/m0
@@ -45,9 +44,7 @@ def printed_surfaces(space: str, gj_half_range: float | None = None) -> dict:
     for GJ: default the exact 25 %, or the printed 0.0015)."""
     half_range = list(design_space(space).scale)
     if gj_half_range is not None:
-        if not (isinstance(gj_half_range, int | float) and math.isfinite(gj_half_range) and gj_half_range > 0.0):
-            raise ValueError(f"gj_half_range: must be a positive number, got {gj_half_range!r}")
-        half_range[2] = gj_half_range
+        half_range[2] = positive(gj_half_range, "gj_half_range")
     return {name: QuadraticResponseSurface(entry["coefficients"], list(DESIGN_VARIABLES), BASELINE, half_range,
                                            name=name)
             for name, entry in PUBLISHED["surfaces"][space].items()}

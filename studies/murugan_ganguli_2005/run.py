@@ -6,11 +6,9 @@ and the recorded designs of experiments (``*_doe.sql``) to ``DIR`` (default ``mu
 
 from __future__ import annotations
 
-import argparse
 import warnings
-from pathlib import Path
 
-from mdo_rotor.api import Timings, study_output, write_n2
+from mdo_rotor.api import Timings, study_arguments, study_output, write_n2
 
 from . import DEFAULT_OUT, formulation_check, lower_level, plots, report, upper_level
 from .paper import BASELINE, BOX_BEAM_TABLES, DESIGN_VARIABLES, NAMES
@@ -18,54 +16,49 @@ from .paper import BASELINE, BOX_BEAM_TABLES, DESIGN_VARIABLES, NAMES
 OPTIMUM_TARGETS = "our vibration optimum"        # the box beams of results.json's box_beams
 
 
-def nondimensional_targets(design: dict) -> tuple:
-    """(EI_flap, EI_lag, GJ, mass) of an upper-level design (nondimensional, Table 1 units)."""
-    return tuple(float(design[name]) for name in DESIGN_VARIABLES)
-
-
 def box_beam_targets(upper: dict, quick: bool) -> dict:
-    """The stiffness and mass targets of the lower level: the baseline (Table 7), our own
-    upper-level optima, and (full run) the paper's optima of Tables 8-10."""
-    targets = {"baseline (Table 7)": BASELINE,
-               OPTIMUM_TARGETS: nondimensional_targets(upper["vibration_optimum"]["design"])}
+    """The stiffness and mass targets of the lower level (nondimensional, Table 1 units): the
+    baseline (Table 7), our own upper-level optima, and (full run) the paper's of Tables 8-10."""
     stability = {case.get("c"): case for case in upper["stability_optima"]}
-    targets["our unconstrained stability optimum"] = nondimensional_targets(stability[None]["design"])
-    targets["our stability optimum, c = 5 %"] = nondimensional_targets(stability[0.05]["design"])
-    if not quick:
-        for table in (8, 9, 10):
-            published = BOX_BEAM_TABLES[table]
-            targets[f"paper's Table {table} targets"] = tuple(published["target"][k] for k in
-                                                               ("EI_flap", "EI_lag", "GJ", "mass"))
+    designs = {OPTIMUM_TARGETS: upper["vibration_optimum"], "our unconstrained stability optimum": stability[None],
+               "our stability optimum, c = 5 %": stability[0.05]}
+    targets = {"baseline (Table 7)": BASELINE,
+               **{label: tuple(float(case["design"][name]) for name in DESIGN_VARIABLES)
+                  for label, case in designs.items()}}
+    for table in () if quick else (8, 9, 10):
+        targets[f"paper's Table {table} targets"] = tuple(BOX_BEAM_TABLES[table]["target"][NAMES[name]]
+                                                           for name in DESIGN_VARIABLES)
     return targets
+
+
+def _short_names(design: dict) -> dict:
+    return {NAMES[name]: value for name, value in design.items()}
 
 
 def summary(upper: dict, lower: dict) -> dict:
     """The headline numbers (the keys the study promises in results.json)."""
     baseline, vibration = upper["baseline"], upper["vibration_optimum"]
     stability = {case.get("c"): case for case in upper["stability_optima"]}
+    damping = {c: case["verified"]["change_percent"]["lag_damping_percent"] for c, case in stability.items()}
+    modes = upper["frequencies"]
     return {
-        "vibration": {
-            "baseline_Jv": baseline["responses"]["J_v"],
-            "optimum_Jv": vibration["verified"]["responses"]["J_v"],
-            "reduction_percent": -vibration["verified"]["change_percent"]["J_v"],
-            "optimum_design": {NAMES[k]: v for k, v in vibration["design"].items()},
-            "response_surface_prediction_percent": vibration["rs_J_v_change_percent"],
-        },
+        "vibration": {"baseline_Jv": baseline["responses"]["J_v"],
+                      "optimum_Jv": vibration["verified"]["responses"]["J_v"],
+                      "reduction_percent": -vibration["verified"]["change_percent"]["J_v"],
+                      "optimum_design": _short_names(vibration["design"]),
+                      "response_surface_prediction_percent": vibration["rs_J_v_change_percent"]},
         "stability": {
             "baseline_lag_damping_percent": baseline["responses"]["lag_damping_percent"],
-            "unconstrained": {
-                "damping_increase_percent": stability[None]["verified"]["change_percent"]["lag_damping_percent"],
-                "design": {NAMES[k]: v for k, v in stability[None]["design"].items()},
-                "change_percent": stability[None]["verified"]["change_percent"]},
-            "constrained": [{"c_percent": round(100 * c, 6),
-                             "damping_increase_percent": case["verified"]["change_percent"]["lag_damping_percent"],
+            "unconstrained": {"damping_increase_percent": damping[None],
+                              "design": _short_names(stability[None]["design"]),
+                              "change_percent": stability[None]["verified"]["change_percent"]},
+            "constrained": [{"c_percent": round(100 * c, 6), "damping_increase_percent": damping[c],
                              "change_percent": case["verified"]["change_percent"],
-                             "design": {NAMES[k]: v for k, v in case["design"].items()}}
-                            for c, case in sorted((c, s) for c, s in stability.items() if c is not None)],
-        },
-        "frequencies": {"baseline": [m["frequency_per_rev"] for m in upper["frequencies"]["baseline"]],
-                        "optimum": [m["frequency_per_rev"] for m in upper["frequencies"]["vibration_optimum"]],
-                        "mode_types": [m["type"] for m in upper["frequencies"]["baseline"]]},
+                             "design": _short_names(case["design"])}
+                            for c, case in sorted((c, s) for c, s in stability.items() if c is not None)]},
+        "frequencies": {"baseline": [m["frequency_per_rev"] for m in modes["baseline"]],
+                        "optimum": [m["frequency_per_rev"] for m in modes["vibration_optimum"]],
+                        "mode_types": [m["type"] for m in modes["baseline"]]},
         "box_beams": _box_beam_summary(lower[OPTIMUM_TARGETS]),
         "box_beams_by_target": {label: _box_beam_summary(result) for label, result in lower.items()},
     }
@@ -80,10 +73,8 @@ def _box_beam_summary(result: dict) -> dict:
 
 
 def main(argv=None) -> dict:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="coarser rotor model and shorter GA (under a minute)")
-    parser.add_argument("--out", type=Path, default=Path(DEFAULT_OUT), help="output folder (default murugan2005_out/)")
-    args = parser.parse_args(argv)
+    args = study_arguments(argv, __doc__.splitlines()[0], DEFAULT_OUT,
+                           "coarser rotor model and shorter GA (under a minute)")
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     out = args.out
     with study_output(out) as output:

@@ -12,13 +12,11 @@ import itertools
 import math
 from pathlib import Path
 
-import numpy as np
 import openmdao.api as om
 
 from mdo_rotor.api import (BaselineAnalysis, CentralCompositeGenerator, HubLoadIndexComp, Timings,
-                           TrimmedVehicleGroup, UniformBladeComp, coded_surfaces, fit_coded_surfaces, fraction,
-                           hub_load_amplitudes, json_ready, load, mode_table, optimize_on_surrogates,
-                           optimum_summary, run_coded_doe)
+                           TrimmedVehicleGroup, UniformBladeComp, fit_coded_surfaces, fraction, hub_load_amplitudes,
+                           json_ready, load, mode_table, optimize_on_fit, run_coded_doe)
 
 from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, OPTIMA, SPACES, design_space, printed_design
 
@@ -48,16 +46,11 @@ RECORDED = list(FITTED) + ["frequencies_per_rev", "real_part_per_rev", "frequenc
 
 # -- the analysis -----------------------------------------------------------------------------
 
-def discretisation(quick: bool = False) -> dict:
-    """Azimuths, beam elements and aerodynamic annuli of the full or quick analysis."""
-    return dict(DISCRETISATIONS["quick" if quick else "full"])
-
-
 def _build_problem(quick: bool, name: str) -> om.Problem:
     """The analysis model, not yet set up."""
     vehicle = load(VEHICLE)
     rotor = vehicle.main_rotor
-    grid = discretisation(quick)
+    grid = DISCRETISATIONS["quick" if quick else "full"]
     problem = om.Problem(name=f"{name}_{next(_PROBLEM_NUMBERS)}", reports=False)
     model = problem.model
     blade = UniformBladeComp(num_elements=grid["num_elements"], reference_mass=REFERENCE_SCALES["mass_per_length"],
@@ -87,17 +80,12 @@ def _set_baseline(problem: om.Problem) -> None:
         problem.set_val(name, value)
 
 
-def analysis_problem(quick: bool = False, space=None, name: str | None = None) -> om.Problem:
-    """The set-up analysis problem at the Table 1 baseline (``run_model`` runs it).
-
-    Inputs ``EI_flap_nd``, ``EI_lag_nd``, ``GJ_nd``, ``mass_nd``; outputs ``J_v``, ``J_d1``,
-    ``J_d2``, ``lag_damping_percent``, ``frequencies_per_rev`` (vacuum, per rev, flap modes, lag
-    modes, torsion modes), ``real_part_per_rev`` and ``frequency_per_rev`` (Floquet), the trim.
-    With ``space`` the four inputs are design variables bounded at the coded levels +-1 of that
-    space (what :class:`CentralCompositeGenerator` maps its factorial points to)."""
-    problem = _build_problem(quick, name or f"murugan2005_analysis{'_quick' if quick else ''}")
-    if space is not None:
-        design_space(space).add_design_vars(problem.model, level=1.0)
+def analysis_problem(quick: bool = False) -> om.Problem:
+    """The set-up analysis problem at the Table 1 baseline (``run_model`` runs it): inputs
+    ``EI_flap_nd``, ``EI_lag_nd``, ``GJ_nd``, ``mass_nd``; outputs ``J_v``, ``J_d1``, ``J_d2``,
+    ``lag_damping_percent``, the vacuum ``frequencies_per_rev`` (flap, lag, torsion modes), the
+    Floquet ``real_part_per_rev`` and ``frequency_per_rev``, the trim."""
+    problem = _build_problem(quick, f"murugan2005_analysis{'_quick' if quick else ''}")
     problem.setup()
     _set_baseline(problem)
     return problem
@@ -115,22 +103,16 @@ def hub_load_components(problem: om.Problem) -> dict:
 
 @functools.lru_cache(maxsize=2)
 def _analysis(quick: bool) -> BaselineAnalysis:
-    """One analysis per discretisation, reused by :func:`evaluate` and :func:`verify` (each run
-    starts from the classical trim guess, so results do not depend on the previous design)."""
+    """One analysis per discretisation (each run starts from the classical trim guess, so results
+    do not depend on the previous design)."""
     return BaselineAnalysis(lambda: analysis_problem(quick), SPACES["vibration"], RESPONSES,
                             details={"hub_loads_4rev": hub_load_components, "modes": modes})
 
 
-def evaluate(design, quick: bool = False) -> dict:
-    """The analysis of one physical design (:meth:`~mdo_rotor.api.BaselineAnalysis.evaluate`),
-    with its ``hub_loads_4rev`` and ``modes``."""
-    return _analysis(bool(quick)).evaluate(design)
-
-
 def verify(design, quick: bool = False) -> dict:
-    """:func:`evaluate` with the percent changes from the baseline analysis
-    (:meth:`~mdo_rotor.api.BaselineAnalysis.verify`; the damping change is Table 5's "increase in
-    damping")."""
+    """The analysis of one physical design, with its ``hub_loads_4rev`` and ``modes`` and the
+    percent changes from the baseline analysis (:meth:`~mdo_rotor.api.BaselineAnalysis.verify`;
+    the damping change is Table 5's "increase in damping")."""
     return _analysis(bool(quick)).verify(design)
 
 
@@ -160,28 +142,11 @@ def fit_surfaces(doe: dict) -> dict:
 
 # -- optimization on the response surfaces ----------------------------------------------------
 
-def _checked_space(surfaces, expected: str):
-    space = surfaces.get("space") if isinstance(surfaces, dict) else None
-    if space != expected:
-        raise ValueError(f"these response surfaces are of the {space!r} design space; this problem needs "
-                         f"the {expected!r} space's (fit_surfaces of run_doe('{expected}', ...))")
-    return design_space(space)
-
-
-def _surface_optimum(surfaces, space_name: str, objective: str, maximize: bool, limited, growth: float,
-                     verify_optimum: bool, quick: bool, starts: int, seed: int) -> dict:
-    """Optimize ``objective`` on the surfaces with each ``limited`` response at most ``1 + growth``
-    times its baseline value (the surface's intercept); :func:`~mdo_rotor.api.optimum_summary`,
-    and the analysis at the optimum (``verified``, :func:`verify`) with ``verify_optimum``."""
-    space = _checked_space(surfaces, space_name)
-    rs = coded_surfaces(surfaces)
-    limits = {name: (1.0 + growth) * float(rs[name](np.zeros(space.size))) for name in limited}
-    search = optimize_on_surrogates({name: rs[name] for name in (objective, *limits)}, objective, space,
-                                    maximize=maximize, limits=limits, num_starts=starts, seed=seed)
-    result = {"problem": space_name, "space": space.name, **optimum_summary(search, rs, space, limits)}
-    if verify_optimum:
-        result["verified"] = verify(space.to_physical(result["coded"]), quick)
-    return json_ready(result)
+def _surface_optimum(surfaces, space: str, objective: str, quick: bool, verify_optimum: bool, **options) -> dict:
+    """:func:`~mdo_rotor.api.optimize_on_fit` on the surfaces of ``space``, verified by the analysis."""
+    result = optimize_on_fit(surfaces, design_space(space), objective,
+                             verify=(lambda design: verify(design, quick)) if verify_optimum else None, **options)
+    return json_ready({"problem": space, **result})
 
 
 def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: bool = True, quick: bool = False,
@@ -194,8 +159,8 @@ def optimize_vibration(surfaces, *, objective: str = "log_J_v", verify_optimum: 
     change) and ``verified`` (the analysis at the optimum; the paper's -15 % is such a value)."""
     if objective not in ("log_J_v", "J_v"):
         raise ValueError(f"objective must be 'log_J_v' or 'J_v', got {objective!r}")
-    report = _surface_optimum(surfaces, "vibration", objective, False, ("J_d1", "J_d2"), 0.0, verify_optimum, quick,
-                              starts, seed)
+    report = _surface_optimum(surfaces, "vibration", objective, quick, verify_optimum, limited=("J_d1", "J_d2"),
+                              num_starts=starts, seed=seed)
     report["objective"] = objective
     if objective == "log_J_v":
         change = report["rs_prediction"]["log_J_v"] - report["rs_baseline"]["log_J_v"]
@@ -212,16 +177,11 @@ def optimize_stability(surfaces, c: float | None = None, *, verify_optimum: bool
     times their baseline values (``c`` a fraction: 0.05 for the paper's 5 %, Eq. 22). Returns
     as :func:`optimize_vibration`, with ``c``; ``verified["change_percent"]`` is a Table 5 row."""
     c = fraction(c, "c", ALLOWANCE, allow_none=True)
-    result = _surface_optimum(surfaces, "stability", "lag_damping_percent", True,
-                              () if c is None else ("J_v", "J_d1", "J_d2"), c or 0.0, verify_optimum, quick,
-                              starts, seed)
+    result = _surface_optimum(surfaces, "stability", "lag_damping_percent", quick, verify_optimum, maximize=True,
+                              limited=() if c is None else ("J_v", "J_d1", "J_d2"), growth=c or 0.0,
+                              num_starts=starts, seed=seed)
     result["c"] = c
     return result
-
-
-def stability_sweep(surfaces, allowances=(None,) + STABILITY_ALLOWANCES, **options) -> list:
-    """:func:`optimize_stability` for each ``c`` (default: unconstrained, then Table 5's 5-25 %)."""
-    return [optimize_stability(surfaces, c, **options) for c in allowances]
 
 
 def robustness(design, quick: bool = False, perturbation: float = ROBUSTNESS_PERTURBATION) -> dict:
@@ -244,7 +204,8 @@ def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0
     out.mkdir(parents=True, exist_ok=True)
     seconds = Timings()
     baseline = seconds.measure("baseline", verify, BASELINE, quick)
-    results = {"quick": bool(quick), "discretisation": discretisation(quick), "baseline": baseline}
+    results = {"quick": bool(quick), "discretisation": dict(DISCRETISATIONS["quick" if quick else "full"]),
+               "baseline": baseline}
     for name in SPACES:
         doe = seconds.measure(f"{name}_doe", run_doe, name, quick, out / f"{name}_doe.sql")
         results[f"{name}_doe"] = doe
@@ -253,8 +214,8 @@ def run_upper_level(out_dir, quick: bool = False, starts: int = 8, seed: int = 0
     vibration = seconds.measure("vibration_optimum", optimize_vibration, results["vibration_surfaces"], **options)
     results["vibration_optimum"] = vibration
     results["robustness"] = seconds.measure("robustness", robustness, vibration["design"], quick)
-    results["stability_optima"] = seconds.measure("stability_optima", stability_sweep,
-                                                  results["stability_surfaces"], **options)
+    results["stability_optima"] = seconds.measure("stability_optima", lambda: [
+        optimize_stability(results["stability_surfaces"], c, **options) for c in (None, *STABILITY_ALLOWANCES)])
     results["frequencies"] = {"baseline": baseline["modes"], "vibration_optimum": vibration["verified"]["modes"]}
     results["paper_optima"] = seconds.measure("paper_optima", lambda: {
         label: {"paper_change_percent": entry["change_percent"], **verify(printed_design(label), quick)}

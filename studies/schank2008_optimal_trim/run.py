@@ -17,18 +17,16 @@ iterations (``cases/*.sql``) to ``--out``.
 
 from __future__ import annotations
 
-import argparse
 import functools
 import re
 import time
 import warnings
-from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
 
 from mdo_rotor.api import (CT_SIGMA_MARGIN_REF, load, markdown_table, native_trim, optimal_trim_problem,
-                           result_summary, study_output)
+                           result_summary, study_arguments, study_output)
 
 FT, HP = 0.3048, 745.7
 VEHICLE = "schank2008_helicopter"
@@ -225,11 +223,7 @@ def display(name, value):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="hover cases on a coarser rotor model")
-    parser.add_argument("--out", type=Path, default=None,
-                        help="folder for results.json and the recorded cases (cases/*.sql)")
-    args = parser.parse_args(argv)
+    args = study_arguments(argv, __doc__.splitlines()[0], None, "hover cases on a coarser rotor model")
     # OpenMDAO notes on every set-up that the vehicle's Newton group is atomic for relevance
     warnings.filterwarnings("ignore", message="The following groups have a nonlinear solver")
     vehicle = load(VEHICLE)

@@ -278,13 +278,16 @@ class QuadraticResponseSurface(Surrogate):
     def definiteness(self) -> str:
         """``"positive definite"`` (a unique minimum), ``"negative definite"`` (a unique
         maximum), ``"indefinite"`` (a saddle) or ``"semidefinite"``, from the eigenvalues of
-        :meth:`hessian` (exact zeros count as neither sign)."""
+        :meth:`hessian`; an eigenvalue within 1e-12 of the largest magnitude counts as zero (the
+        round-off of the coding)."""
         eigenvalues = np.linalg.eigvalsh(self.hessian())
-        if np.all(eigenvalues > 0.0):
+        zero = 1e-12 * np.max(np.abs(eigenvalues), initial=0.0)
+        positive, negative = eigenvalues > zero, eigenvalues < -zero
+        if np.all(positive):
             return "positive definite"
-        if np.all(eigenvalues < 0.0):
+        if np.all(negative):
             return "negative definite"
-        return "indefinite" if np.any(eigenvalues > 0.0) and np.any(eigenvalues < 0.0) else "semidefinite"
+        return "indefinite" if np.any(positive) and np.any(negative) else "semidefinite"
 
     def recoded(self, center=None, half_range=None) -> QuadraticResponseSurface:
         """The same function in another coding ``z' = (x - center)/half_range``: with

@@ -79,13 +79,17 @@ def wall_layup(group_angles) -> tuple:
 def group_counts(group_angles) -> dict:
     """Ply groups of each kind, ``{0.0: n_0, 45.0: n_45, 90.0: n_90}`` (a +-45 pair in either
     order is a 45 group): what the stiffness of balanced membrane walls depends on, since the
-    stacking order and the sign order of a +-45 pair do not change it."""
-    return {kind: sum(1 for theta in group_angles if abs(theta) == kind) for kind in (0.0, 45.0, 90.0)}
+    stacking order and the sign order of a +-45 pair do not change it. Unknown angles are
+    refused as by :func:`ply_codes`."""
+    angles = [abs(PLY_ANGLE_CHOICES[code]) for code in ply_codes(group_angles)]
+    return {kind: angles.count(kind) for kind in (0.0, 45.0, 90.0)}
 
 
 def ply_counts(ply_angles) -> dict:
-    """Plies of each angle in a wall, ``{0.0: n, 45.0: n, -45.0: n, 90.0: n}``."""
-    return {kind: sum(1 for theta in ply_angles if theta == kind) for kind in (0.0, 45.0, -45.0, 90.0)}
+    """Plies of each angle in a wall, ``{0.0: n, 45.0: n, -45.0: n, 90.0: n}`` (unknown angles
+    are refused as by :func:`ply_codes`)."""
+    angles = [PLY_ANGLE_CHOICES[code] for code in ply_codes(ply_angles)]
+    return {kind: angles.count(kind) for kind in PLY_ANGLE_CHOICES}
 
 
 def is_sequence(value) -> bool:

@@ -20,7 +20,7 @@ from scipy.optimize import minimize
 
 from ...components.structures.discrete_box_beam_comp import DiscreteBoxBeamComp
 from ...specs import OrthotropicMaterial, load
-from ...utils.checks import count
+from ...utils.checks import count, positive
 from .driver import LaminateGADriver
 from .layup import (FIXED_OUTER_PLIES, PLY_ANGLE_CHOICES, PLY_GROUPS, group_counts, num_groups_for, ply_codes,
                     wall_layup)
@@ -314,6 +314,12 @@ def evaluate_laminate_design(targets, material, group_angles, width: float, heig
     """
     _check_target_mass(target_mass_per_length)
     problem = laminate_design_problem(targets, material, initial_group_angles=group_angles, **settings)
+    wall = settings["plies_per_wall"] * settings["ply_thickness"]
+    for name, value in (("width", width), ("height", height)):
+        positive(value, name, f"an outer dimension in m above twice the wall thickness ({2 * wall:.4g} m)")
+        if value <= 2.0 * wall:
+            raise ValueError(f"{name}: expected an outer dimension in m above twice the wall thickness "
+                             f"({2 * wall:.4g} m), got {value!r}")
     problem.setup()
     problem.set_val("width", [width], units="m")
     problem.set_val("height", [height], units="m")
@@ -324,11 +330,8 @@ def evaluate_laminate_design(targets, material, group_angles, width: float, heig
 
 
 def _check_target_mass(target_mass_per_length):
-    if target_mass_per_length is not None and not (isinstance(target_mass_per_length, int | float | np.floating)
-                                                   and np.isfinite(target_mass_per_length)
-                                                   and target_mass_per_length > 0.0):
-        raise ValueError(f"target_mass_per_length: must be a positive mass per length in kg/m, "
-                         f"got {target_mass_per_length!r}")
+    if target_mass_per_length is not None:
+        positive(target_mass_per_length, "target_mass_per_length", "a positive mass per length in kg/m")
 
 
 def _design_of(problem: om.Problem, target_mass_per_length: float | None) -> dict:

@@ -1,0 +1,62 @@
+"""A study's report as a document: a title, sections of paragraphs, tables and figures, rendered
+to Markdown (``report.md``). A study builds the content; the layout (headings, blank lines,
+table syntax) is written here once.
+
+Blocks of a :class:`Section`: a ``str`` is a paragraph, a :class:`Table` a table (with an
+optional caption above it), a :class:`Figure` an image with its caption, a list of
+:class:`~mdo_rotor.study.comparison.Comparison` rows the standard side-by-side table."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .comparison import Comparison, comparison_table, markdown_table
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table: column titles and rows of cells (formatted with ``str``); ``caption`` is a
+    paragraph printed above it."""
+
+    columns: tuple
+    rows: list
+    caption: str = ""
+
+
+@dataclass(frozen=True)
+class Figure:
+    """An image file of the output folder (relative path) with its caption."""
+
+    file: str
+    caption: str
+
+
+class Section:
+    """A heading and its blocks, in order: ``Section(title, block, block, ...)``."""
+
+    def __init__(self, title: str, *blocks):
+        self.title, self.blocks = title, blocks
+
+
+def _block_markdown(block) -> list:
+    if isinstance(block, str):
+        return [block]
+    if isinstance(block, Table):
+        return ([block.caption, ""] if block.caption else []) + markdown_table(block.columns, block.rows)
+    if isinstance(block, Figure):
+        return [f"![{block.caption}]({block.file})", "", f"*{block.caption}*"]
+    if isinstance(block, list) and all(isinstance(row, Comparison) for row in block):
+        return comparison_table(block)
+    raise TypeError(f"a report block is a paragraph (str), a Table, a Figure or a list of Comparison rows; "
+                    f"got {type(block).__name__}")
+
+
+def render_markdown(title: str, sections, preamble=()) -> str:
+    """The Markdown text of a report: ``# title``, the ``preamble`` paragraphs, then each
+    :class:`Section` as a ``##`` heading and its blocks, one blank line between blocks."""
+    lines = [f"# {title}", "", *preamble] + ([""] if preamble else [])
+    for section in sections:
+        lines += [f"## {section.title}", ""]
+        for block in section.blocks:
+            lines += _block_markdown(block) + [""]
+    return "\n".join(lines)
