@@ -30,8 +30,9 @@ from .models.trimmed_vehicle import TrimmedVehicleGroup
 from .optimization.doe import CaseStatusDOEDriver, CentralCompositeGenerator, central_composite_design
 from .optimization.ego import EGODriver, expected_improvement
 from .optimization.grg import GRGDriver
-from .optimization.laminate_ga import (LaminateGADriver, evaluate_laminate_design, group_counts,
-                                       laminate_design_problem, ply_counts, run_laminate_design, wall_layup)
+from .optimization.laminate_ga import (LaminateGADriver, design_summary, evaluate_laminate_design,
+                                       group_counts, laminate_design_problem, ply_counts, run_laminate_design,
+                                       wall_layup)
 from .optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal_trim_problem, result_summary
 from .optimization.multiobjective import (
     Constraint,
@@ -69,6 +70,7 @@ from .study.report import Figure, Section, Table, render_markdown
 from .study.figures import convergence_plot, figure_file, grouped_bars, surface_slice, write_n2
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
+from .study.printed_optimum import reoptimize_printed_surfaces
 from .study.published import read_published
 from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
 from .study.registry import Study, available_studies, find_study
@@ -79,9 +81,10 @@ __all__ = [
     "BaselineAnalysis",
     "surface_slice", "write_n2", "convergence_plot", "figure_file", "grouped_bars",
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
-    "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe",
+    "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
-    "hub_load_amplitudes", "mode_table", "modes_of_kind", "evaluate_laminate_design", "group_counts", "ply_counts",
+    "hub_load_amplitudes", "mode_table", "modes_of_kind",
+    "design_summary", "evaluate_laminate_design", "group_counts", "ply_counts",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",
     "AnalyticAirfoil", "AtmosphereState", "available_studies", "BladeMassComp", "BladeModesComp", "BladeProperties",

@@ -9,31 +9,17 @@ import dataclasses
 
 import numpy as np
 
-from mdo_rotor.api import QuadraticResponseSurface, fraction, optimize_on_surrogates, positive, printed_agreement
+from mdo_rotor.api import QuadraticResponseSurface, fraction, percent_change, positive, reoptimize_printed_surfaces
 
 from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, NAMES, OPTIMA, PUBLISHED, SPACES, TABLE_5, printed_surfaces
 
 CONSTRAINED_RESPONSES = ("J_v", "J_d1", "J_d2")             # g1, g2, g3 of Eq. (14)
 STABILITY_CASES = (None, 0.05, 0.10, 0.15, 0.20, 0.25)      # None: unconstrained
-SEARCH = {"tol": 1e-12, "maxiter": 300, "feasibility_tolerance": 1e-8}
 
 
 def _named(values) -> dict:
     """Physical values keyed by the short names (EI_flap, EI_lag, GJ, mass)."""
     return {NAMES[name]: float(value) for name, value in zip(DESIGN_VARIABLES, values)}
-
-
-def _percent_changes(surfaces: dict, values: dict) -> dict:
-    return {name: float(100.0 * (values[name] / surfaces[name].coefficients[0] - 1.0)) for name in surfaces}
-
-
-def _search(surfaces, objective, maximize, limits, space, num_starts, seed) -> dict:
-    search = optimize_on_surrogates(surfaces, objective, space, maximize=maximize, limits=limits,
-                                    num_starts=num_starts, seed=seed, **SEARCH)
-    if not search.feasible:
-        raise RuntimeError(f"no SLSQP start reached a feasible point for {objective} with limits {limits}")
-    return {"coded": np.array(search.best["coded"]), "values": search.best["values"], "num_starts": search.num_starts,
-            "num_feasible": search.num_feasible, "num_at_best": search.num_at_best}
 
 
 def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, num_starts: int = 20, seed: int = 0,
@@ -56,27 +42,14 @@ def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, n
     space = dataclasses.replace(SPACES["stability"], scale=tuple(surfaces["J_s"].half_range))   # their coding
     limits = {} if c is None else {name: (1.0 + c) * surfaces[name].coefficients[0]
                                    for name in CONSTRAINED_RESPONSES if name in constrained_responses}
-    best = _search(surfaces, "J_s", True, limits, space, num_starts, seed)
-    coded, values = best["coded"], best["values"]
-    optimum = surfaces["J_s"].physical(coded)
-    result = {"case": "unconstrained" if c is None else f"c = {100 * c:g} %", "c": c,
-              "constrained_responses": sorted(limits, key=CONSTRAINED_RESPONSES.index),
-              "coded_optimum": [float(v) for v in coded], "optimum": _named(optimum),
-              "rs_values": values, "rs_percent_change": _percent_changes(surfaces, values),
-              "active_constraints": [name for name, upper in limits.items() if values[name] >= upper * (1.0 - 1e-6)],
-              "at_coded_bounds": [bool(abs(v) > 1.0 - 1e-8) for v in coded],
-              **{k: best[k] for k in ("num_starts", "num_feasible", "num_at_best")},
-              "gj_half_range": float(surfaces["J_s"].half_range[2])}
     published = OPTIMA["stability_unconstrained"] if c is None else TABLE_5.get(round(c, 6))
-    if published is not None:
-        printed_point = np.array([float(v) for v in published["design"]])
-        printed_values = {name: float(s(printed_point)) for name, s in surfaces.items()}
-        result["published"] = copy.deepcopy(published)
-        result["comparison"] = printed_agreement(optimum, published["design"], NAMES.values())
-        result["rs_at_published_optimum"] = {"coded": [float(v) for v in surfaces["J_s"].coded(printed_point)],
-                                             "rs_values": printed_values,
-                                             "rs_percent_change": _percent_changes(surfaces, printed_values)}
-    return result
+    found = reoptimize_printed_surfaces(surfaces, "J_s", space, names=list(NAMES.values()), maximize=True,
+                                        limits=limits, printed=published and published["design"],
+                                        num_starts=num_starts, seed=seed)
+    return {"case": "unconstrained" if c is None else f"c = {100 * c:g} %", "c": c,
+            "constrained_responses": sorted(limits, key=CONSTRAINED_RESPONSES.index), **found,
+            "gj_half_range": float(surfaces["J_s"].half_range[2]),
+            **({} if published is None else {"published": copy.deepcopy(published)})}
 
 
 def stability_check(cases=STABILITY_CASES, *, num_starts: int = 20, seed: int = 0,
@@ -109,11 +82,10 @@ def minimise_vibration_surface(bound: float = SPACES["vibration"].bound, *, num_
     surfaces = printed_surfaces("vibration")
     space = dataclasses.replace(SPACES["vibration"], bound=bound, scale=tuple(surfaces["J_v"].half_range))
     limits = {name: surfaces[name].coefficients[0] for name in ("J_d1", "J_d2")}
-    best = _search(surfaces, "J_v", False, limits, space, num_starts, seed)
-    return {"bound": bound, "coded_optimum": [float(v) for v in best["coded"]],
-            "optimum": _named(surfaces["J_v"].physical(best["coded"])),
-            "rs_values": best["values"], "rs_percent_change": _percent_changes(surfaces, best["values"]),
-            "num_starts": best["num_starts"], "num_at_best": best["num_at_best"]}
+    found = reoptimize_printed_surfaces(surfaces, "J_v", space, names=list(NAMES.values()), limits=limits,
+                                        num_starts=num_starts, seed=seed)
+    return {"bound": bound, **{key: found[key] for key in ("coded_optimum", "optimum", "rs_values",
+                                                           "rs_percent_change", "num_starts", "num_at_best")}}
 
 
 def vibration_surface_check(*, bounds=(1.0, 2.0), num_starts: int = 20, seed: int = 0) -> dict:
@@ -132,7 +104,9 @@ def vibration_surface_check(*, bounds=(1.0, 2.0), num_starts: int = 20, seed: in
         values = {name: float(s(point)) for name, s in surfaces.items()}
         at_table_2[label] = {"gj_half_range": float(surfaces["J_v"].half_range[2]),
                              "coded": [float(v) for v in surfaces["J_v"].coded(point)],
-                             "rs_values": values, "rs_percent_change": _percent_changes(surfaces, values)}
+                             "rs_values": values, "rs_percent_change": {
+                                 name: percent_change(values[name], surfaces[name].coefficients[0])
+                                 for name in surfaces}}
     hessians = {}
     for name, entry in PUBLISHED["surfaces"]["vibration"].items():
         coded_surface = QuadraticResponseSurface(entry["coefficients"], [f"x{i + 1}" for i in range(4)])

@@ -10,8 +10,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from mdo_rotor.api import (choice, choices, count, evaluate_laminate_design, group_counts, load, named_values,
-                           ply_counts, run_laminate_design, with_overrides)
+from mdo_rotor.api import (choice, choices, count, design_summary, evaluate_laminate_design, group_counts, load,
+                           named_values, run_laminate_design, with_overrides)
 
 from .paper import BOX_BEAM_TABLES as PUBLISHED_TABLES
 from .paper import PUBLISHED
@@ -39,11 +39,8 @@ def published_group_counts(table: int, material: str) -> dict:
     the quantity a membrane wall model can identify (stacking order and +-45 sign order cannot be)."""
     if table not in PUBLISHED_TABLES:
         raise ValueError(f"table: expected one of {tuple(PUBLISHED_TABLES)}, got {table!r}")
-    return _by_angle(group_counts(PUBLISHED_TABLES[table]["materials"][_check_material(material)]["theta"][1:]))
-
-
-def _by_angle(counts: dict) -> dict:
-    return {f"{kind:g}": number for kind, number in counts.items()}      # JSON keys "0", "45", ...
+    theta = PUBLISHED_TABLES[table]["materials"][_check_material(material)]["theta"][1:]
+    return {f"{angle:g}": number for angle, number in group_counts(theta).items()}
 
 
 def _check_material(material) -> str:
@@ -79,22 +76,13 @@ def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
 
 
 def _box_result(targets: dict, design: dict, material: str) -> dict:
-    """One box beam for results.json: the design fields of ``run_laminate_design`` or
-    ``evaluate_laminate_design`` (SI) in the paper's units (in, theta as printed, nondimensional
-    stiffness) beside SI."""
-    group_angles, layup = design["group_angles"], design["ply_angles"]
-    return {
-        "width_in": design["width"] / INCH, "height_in": design["height"] / INCH, "width_m": design["width"],
-        "height_m": design["height"], "theta_deg": [0.0] + [abs(float(angle)) for angle in group_angles],
-        "group_angles_deg": [float(angle) for angle in group_angles],
-        "wall_layup_deg": [float(angle) for angle in layup],
-        "group_counts": _by_angle(group_counts(group_angles)), "ply_counts": _by_angle(ply_counts(layup)),
-        "stiffness": {name: design["stiffness"][name] / STIFFNESS_REFERENCE for name in STIFFNESS_NAMES},
-        "stiffness_dimensional": dict(design["stiffness"]), "relative_errors": dict(design["relative_errors"]),
-        "objective": design["objective"], "box_mass": design["box_mass_per_length"],
-        "nonstructural_mass": design["nonstructural_mass_per_length"],
-        "target_mass": dimensional_targets(targets)["mass_per_length"],
-        "material": material, "material_label": MATERIAL_LABELS[material]}
+    """One box beam for results.json (:func:`~mdo_rotor.api.design_summary`), with breadth and
+    height in inches, theta_1..theta_7 as printed and the stiffness over m0 Omega^2 R^4."""
+    return {"width_in": design["width"] / INCH, "height_in": design["height"] / INCH,
+            "theta_deg": [0.0] + [abs(float(angle)) for angle in design["group_angles"]],
+            **design_summary(design, STIFFNESS_REFERENCE),
+            "target_mass": dimensional_targets(targets)["mass_per_length"], "material": material,
+            "material_label": MATERIAL_LABELS[material]}
 
 
 def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 0,

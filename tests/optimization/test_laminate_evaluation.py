@@ -221,3 +221,19 @@ def test_missing_setting_is_an_error_naming_it(name):
 def test_bad_targets_are_errors_naming_the_argument():
     with pytest.raises(ValueError, match="^targets: GJ must be a positive"):
         evaluate_laminate_design({**TARGETS, "GJ": -1.0}, "graphite_epoxy", GROUPS, WIDTH, HEIGHT, **SETTINGS)
+
+
+def test_design_summary_is_plain_numbers_keyed_for_json():
+    """design_summary: the evaluation in plain floats, counts keyed "0", "45", ..., stiffness over a reference."""
+    import json
+
+    from mdo_rotor.api import design_summary
+
+    evaluation = evaluate_laminate_design(TARGETS, "graphite_epoxy", GROUPS, WIDTH, HEIGHT, **SETTINGS)
+    summary = design_summary(evaluation, stiffness_reference=2.0)
+    json.dumps(summary)
+    assert summary["group_counts"] == {"0": 3, "45": 2, "90": 1}
+    assert summary["ply_counts"] == {"0": 14, "45": 4, "-45": 4, "90": 4}   # [0, (groups)]_s: 2 (1 + 2 x 3) zeros
+    assert summary["stiffness"]["GJ"] == pytest.approx(evaluation["stiffness"]["GJ"] / 2.0, rel=1e-15)
+    assert summary["box_mass"] == evaluation["box_mass_per_length"] and summary["nonstructural_mass"] is None
+    assert "stiffness" not in design_summary(evaluation)

@@ -34,7 +34,7 @@ the upper bound. The model is :class:`DiscreteBoxBeamComp` (one station) followe
 
 Modules: :mod:`.layup` (ply coding and wall layups), :mod:`.mismatch` (Eq. 23 and its targets),
 :mod:`.driver` (the seeded, recording GA driver), :mod:`.problem` (the design problem, its runs and
-the refinement of breadth and height).
+the refinement of breadth and height), :mod:`.summary` (a design for a results file).
 
 Public entry points: :func:`laminate_design_problem` (the problem with its seeded GA driver),
 :func:`run_laminate_design` (several seeded runs, the best design, its stiffness errors and the
@@ -55,6 +55,7 @@ from .layup import (
     wall_layup,
 )
 from .mismatch import STIFFNESS_NAMES, StiffnessMismatchComp, validate_targets
+from .summary import design_summary
 from .problem import (
     DESIGN_FIELDS,
     DESIGN_VARIABLES,
@@ -69,6 +70,6 @@ from .problem import (
 __all__ = [
     "ANGLE_TOLERANCE", "DESIGN_FIELDS", "DESIGN_VARIABLES", "FIXED_OUTER_PLIES", "PLY_ANGLE_CHOICES", "PLY_GROUPS",
     "REQUIRED_SETTINGS", "STIFFNESS_NAMES", "LaminateDesign", "LaminateGADriver", "StiffnessMismatchComp",
-    "evaluate_laminate_design", "group_counts", "laminate_design_problem", "num_groups_for", "ply_codes", "ply_counts",
-    "refine_dimensions", "run_laminate_design", "validate_targets", "wall_layup",
+    "design_summary", "evaluate_laminate_design", "group_counts", "laminate_design_problem", "num_groups_for",
+    "ply_codes", "ply_counts", "refine_dimensions", "run_laminate_design", "validate_targets", "wall_layup",
 ]

@@ -1,0 +1,30 @@
+"""A box-beam design described for a results file: JSON-ready, the counts keyed by angle."""
+
+from __future__ import annotations
+
+from .layup import group_counts, ply_counts
+
+
+def _by_angle(counts: dict) -> dict:
+    return {f"{angle:g}": number for angle, number in counts.items()}        # JSON keys "0", "45", ...
+
+
+def design_summary(design: dict, stiffness_reference: float | None = None) -> dict:
+    """The fields of :func:`~.problem.evaluate_laminate_design` (or
+    :meth:`~.problem.LaminateDesign.evaluation`) as plain numbers: ``width_m``, ``height_m``,
+    ``group_angles_deg``, ``wall_layup_deg``, ``group_counts`` and ``ply_counts`` (keyed
+    ``"0"``, ``"45"``, ...), ``stiffness_dimensional`` (N*m**2) and, with a
+    ``stiffness_reference`` (N*m**2, for example m0 Omega^2 R^4), ``stiffness`` over it;
+    ``relative_errors``, ``objective`` (Eq. 23), ``box_mass`` and ``nonstructural_mass`` (kg/m,
+    None without a target mass)."""
+    summary = {"width_m": design["width"], "height_m": design["height"],
+               "group_angles_deg": [float(angle) for angle in design["group_angles"]],
+               "wall_layup_deg": [float(angle) for angle in design["ply_angles"]],
+               "group_counts": _by_angle(group_counts(design["group_angles"])),
+               "ply_counts": _by_angle(ply_counts(design["ply_angles"])),
+               "stiffness_dimensional": dict(design["stiffness"]), "relative_errors": dict(design["relative_errors"]),
+               "objective": design["objective"], "box_mass": design["box_mass_per_length"],
+               "nonstructural_mass": design["nonstructural_mass_per_length"]}
+    if stiffness_reference is not None:
+        summary["stiffness"] = {name: value / stiffness_reference for name, value in design["stiffness"].items()}
+    return summary
