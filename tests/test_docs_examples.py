@@ -33,10 +33,11 @@ def test_a_study_in_one_page(capsys):
     code = python_block("docs/writing_a_study.md", "A study in one page")
     namespace = {}
     exec(compile(code, "writing_a_study.md", "exec"), namespace)     # noqa: S102 - the page's own example
-    cases, search = namespace["cases"], namespace["search"]
+    cases, optimum = namespace["cases"], namespace["optimum"]
     assert len(cases) == 9 and all(case["success"] for case in cases)
     baseline = next(case for case in cases if case["design"] == {"chord_taper_ratio": 1.0, "EI_flap_nd": 0.0108})
-    assert search.feasible and namespace["ours"] < baseline["responses"]["F4z"]
+    assert optimum["feasible"] and namespace["ours"] < baseline["responses"]["F4z"]
+    assert optimum["constraint_limits"] == {"power": 175e3}
     assert namespace["check"].get_val("power")[0] <= 175e3 * 1.05
     results = (namespace["out"] / "results.json").read_text()
     assert '"status": "complete"' in results

@@ -71,10 +71,12 @@ def coded_surfaces(fit: dict) -> dict:
 
 
 def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maximize: bool = False, limited=(),
-                    growth: float = 0.0, num_starts: int = 8, seed: int = 0, verify=None) -> dict:
+                    growth: float = 0.0, limits: dict | None = None, num_starts: int = 8, seed: int = 0,
+                    verify=None) -> dict:
     """The optimum of ``objective`` on the surfaces of a :func:`fit_coded_surfaces` result of
     ``space``, with each ``limited`` response at most ``1 + growth`` times its value at the
-    centre (the baseline design, where the fit's intercept lies), by
+    centre (the baseline design, where the fit's intercept lies) and each of ``limits``
+    (``{response: upper limit}``, in the response's units) at most its limit, by
     :func:`~mdo_rotor.api.optimize_on_surrogates` from ``num_starts`` starts.
 
     Returns ``space`` and :func:`~mdo_rotor.api.optimum_summary`; with ``verify`` (a function of
@@ -85,7 +87,8 @@ def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maxim
         raise ValueError(f"these response surfaces are of the {fitted_space!r} design space; this problem needs "
                          f"the {space.name!r} space's")
     surfaces = coded_surfaces(fit)
-    limits = {name: (1.0 + growth) * float(surfaces[name](np.zeros(space.size))) for name in limited}
+    limits = {**{name: (1.0 + growth) * float(surfaces[name](np.zeros(space.size))) for name in limited},
+              **(limits or {})}
     search = optimize_on_surrogates({name: surfaces[name] for name in (objective, *limits)}, objective, space,
                                     maximize=maximize, limits=limits, num_starts=num_starts, seed=seed)
     result = {"space": space.name, **optimum_summary(search, surfaces, space, limits)}

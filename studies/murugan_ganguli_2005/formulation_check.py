@@ -54,14 +54,10 @@ def optimise_stability(c=None, *, constrained_responses=CONSTRAINED_RESPONSES, n
 
 def stability_check(cases=STABILITY_CASES, *, num_starts: int = 20, seed: int = 0,
                     gj_half_range: float | None = None) -> dict:
-    """:func:`optimise_stability` for every case (None: unconstrained; fractions c), and the same c = 5 %
-    problem without the J_d2 constraint ``g3`` (the Table 5 c = 5 % row violates it on the printed
-    surfaces; see ``alternatives``).
-
-    Returns ``cases`` (list of :func:`optimise_stability` results), ``alternatives`` (the c = 5 % case on
-    J_v and J_d1 only), ``matches`` (case -> whether the design variables round to the printed ones)
-    and ``within_one_unit`` (case -> within one unit of the last printed digit).
-    """
+    """:func:`optimise_stability` for every case (None: unconstrained; fractions c): ``cases``;
+    ``alternatives``, the c = 5 % problem without the J_d2 constraint g3 (Table 5's c = 5 % row
+    violates it on the printed surfaces); per case ``matches`` (the design rounds to the printed
+    one) and ``within_one_unit`` (within one unit of the last printed digit)."""
     results = [optimise_stability(c, num_starts=num_starts, seed=seed, gj_half_range=gj_half_range) for c in cases]
     alternative = optimise_stability(0.05, constrained_responses=("J_v", "J_d1"), num_starts=num_starts, seed=seed,
                                      gj_half_range=gj_half_range)
@@ -89,13 +85,10 @@ def minimise_vibration_surface(bound: float = SPACES["vibration"].bound, *, num_
 
 
 def vibration_surface_check(*, bounds=(1.0, 2.0), num_starts: int = 20, seed: int = 0) -> dict:
-    """Why Eqs. (15)-(17) cannot be the surfaces behind Table 2 (seed 002 digest, section 5.1).
-
-    Returns ``table_2_optimum`` (physical) and, for the exact and the printed GJ coding, its coded point,
-    the three surfaces there and their percent changes (``at_table_2``); the coded Hessian eigenvalues and
-    definiteness of each surface; the constrained minimum of Eq. (15) in each coded box of ``bounds``; and
-    ``negative_J_v_at_table_2`` (a norm of hub loads cannot be negative).
-    """
+    """Why Eqs. (15)-(17) cannot be the surfaces behind Table 2 (seed 002 digest, section 5.1):
+    ``table_2_optimum`` and, for the exact and the printed GJ coding, its coded point and the
+    surfaces there (``at_table_2``); each surface's coded Hessian eigenvalues and definiteness; the
+    constrained minimum of Eq. (15) in each coded box of ``bounds``; ``negative_J_v_at_table_2``."""
     point = np.array([float(v) for v in OPTIMA["vibration"]["design"]])
     at_table_2 = {}
     printed_gj = PUBLISHED["design_spaces"]["printed_gj_half_range"]

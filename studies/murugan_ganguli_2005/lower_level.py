@@ -8,8 +8,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-import numpy as np
-
 from mdo_rotor.api import (choice, choices, count, design_summary, evaluate_laminate_design, group_counts, load,
                            named_values, run_laminate_design, with_overrides)
 
@@ -75,12 +73,12 @@ def _search_settings(quick: bool, overrides: Mapping | None) -> dict:
     return with_overrides({**GA_SETTINGS, **(QUICK_SEARCH if quick else FULL_SEARCH)}, overrides, "search")
 
 
-def _box_result(targets: dict, design: dict, material: str) -> dict:
+def _box_result(targets: dict, design, material: str) -> dict:
     """One box beam for results.json (:func:`~mdo_rotor.api.design_summary`), with breadth and
     height in inches, theta_1..theta_7 as printed and the stiffness over m0 Omega^2 R^4."""
-    return {"width_in": design["width"] / INCH, "height_in": design["height"] / INCH,
-            "theta_deg": [0.0] + [abs(float(angle)) for angle in design["group_angles"]],
-            **design_summary(design, STIFFNESS_REFERENCE),
+    summary = design_summary(design, STIFFNESS_REFERENCE)
+    return {"width_in": summary["width_m"] / INCH, "height_in": summary["height_m"] / INCH,
+            "theta_deg": [0.0] + [abs(angle) for angle in summary["group_angles_deg"]], **summary,
             "target_mass": dimensional_targets(targets)["mass_per_length"], "material": material,
             "material_label": MATERIAL_LABELS[material]}
 
@@ -90,12 +88,9 @@ def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 
     """GA box-beam design (:func:`~mdo_rotor.api.run_laminate_design`, run ``k`` seeded
     ``seed + k``) of one of :data:`MATERIALS` for nondimensional ``targets``
     (:func:`check_targets`), with :data:`QUICK_SEARCH` or :data:`FULL_SEARCH` and the overrides
-    ``search``. Returns breadth and height (in and m), ``theta_deg`` (theta_1..theta_7 as
-    printed, 45 for a +-45 pair), signed ``group_angles_deg``, ``wall_layup_deg``, group and ply
-    counts, nondimensional and SI stiffness, ``relative_errors``, ``objective`` (J, Eq. 23, after
-    refinement) and ``ga_objective`` (before), masses (kg/m), the GA ``history`` (best and mean J
-    per generation of every run), ``run_objectives``, ``best_run``, ``num_evaluations``,
-    ``settings``, ``seed``."""
+    ``search``: :func:`~mdo_rotor.api.design_summary` with breadth and height in inches,
+    ``theta_deg`` (theta_1..theta_7 as printed, 45 for a +-45 pair), the target mass, the
+    material, ``settings`` and ``seed``."""
     material = _check_material(material)
     targets = check_targets(targets)
     count(seed, "seed")
@@ -104,11 +99,7 @@ def design_box_beam(targets, material: str, *, quick: bool = False, seed: int = 
     design = run_laminate_design([dimensional[name] for name in STIFFNESS_NAMES], material, seed=int(seed),
                                  target_mass_per_length=dimensional["mass_per_length"], **_box_problem(material),
                                  **settings)
-    return {**_box_result(targets, design.evaluation(), material),
-            "ga_objective": design.ga_objective,
-            "history": {"best": design.history.tolist(), "mean": design.history_mean.tolist()},
-            "run_objectives": list(design.run_objectives), "best_run": int(np.argmin(design.run_objectives)),
-            "num_evaluations": int(design.num_evaluations), "settings": dict(settings), "seed": int(seed)}
+    return {**_box_result(targets, design, material), "settings": dict(settings), "seed": int(seed)}
 
 
 def design_box_beams(targets, materials=MATERIALS, quick: bool = False, seed: int = 0,

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from mdo_rotor.api import CodedDesignSpace, QuadraticResponseSurface, positive, read_published
+from mdo_rotor.api import CodedDesignSpace, QuadraticResponseSurface, choice, positive, read_published
 
 PUBLISHED = read_published(Path(__file__).with_name("published_tables.yaml"))
 DESIGN_VARIABLES = ("EI_flap_nd", "EI_lag_nd", "GJ_nd", "mass_nd")    # EI_y, EI_z, GJ / (m0 Omega^2 R^4), m/m0
@@ -26,11 +26,7 @@ OPTIMA = {"vibration": PUBLISHED["optima"]["vibration"],
 
 def design_space(space) -> CodedDesignSpace:
     """The coded space of a name (``"vibration"``, ``"stability"``) or itself."""
-    if isinstance(space, CodedDesignSpace):
-        return space
-    if space not in SPACES:
-        raise ValueError(f"unknown design space {space!r}; the spaces are {sorted(SPACES)}")
-    return SPACES[space]
+    return space if isinstance(space, CodedDesignSpace) else SPACES[choice(space, SPACES, "space", "design space")]
 
 
 def printed_design(label: str) -> tuple:
