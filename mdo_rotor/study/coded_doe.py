@@ -13,6 +13,7 @@ import numpy as np
 from ..components.surrogates.recorded_cases import fit_recorded_cases
 from ..components.surrogates.response_surface import QuadraticResponseSurface
 from ..optimization.doe import CaseStatusDOEDriver
+from ..utils.checks import is_number
 from .cases import read_recorded_cases, run_recorded_doe, surface_summary
 from .design_space import CodedDesignSpace
 from .surrogate_search import optimize_on_surrogates, optimum_summary
@@ -86,6 +87,8 @@ def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maxim
     if fitted_space != space.name:
         raise ValueError(f"these response surfaces are of the {fitted_space!r} design space; this problem needs "
                          f"the {space.name!r} space's")
+    if not (is_number(growth) and np.isfinite(growth) and growth > -1.0):
+        raise ValueError(f"growth: expected a fraction above -1 (0.05 allows 5 % above the baseline), got {growth!r}")
     surfaces = coded_surfaces(fit)
     limits = {**{name: (1.0 + growth) * float(surfaces[name](np.zeros(space.size))) for name in limited},
               **(limits or {})}

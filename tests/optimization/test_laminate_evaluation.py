@@ -237,3 +237,17 @@ def test_design_summary_is_plain_numbers_keyed_for_json():
     assert summary["stiffness"]["GJ"] == pytest.approx(evaluation["stiffness"]["GJ"] / 2.0, rel=1e-15)
     assert summary["box_mass"] == evaluation["box_mass_per_length"] and summary["nonstructural_mass"] is None
     assert "stiffness" not in design_summary(evaluation)
+
+
+def test_design_summary_of_a_search_adds_its_history():
+    """A searched design's summary is its evaluation's, with the GA history (one row per run, max_gen + 1
+    generations), the best run (the lowest run objective) and the evaluation count."""
+    from mdo_rotor.api import design_summary
+
+    design = run_laminate_design(TARGETS, "graphite_epoxy", num_runs=2, max_gen=2, seed=3, **SETTINGS)
+    summary = design_summary(design)
+    assert {key: summary[key] for key in ("objective", "box_mass")} == \
+        {key: design_summary(design.evaluation())[key] for key in ("objective", "box_mass")}
+    assert len(summary["history"]["best"]) == 2 and len(summary["history"]["best"][0]) == 3
+    assert summary["run_objectives"][summary["best_run"]] == min(summary["run_objectives"]) == summary["objective"]
+    assert summary["num_evaluations"] == design.num_evaluations > 0

@@ -324,3 +324,6 @@ def test_a_fit_of_another_space_is_refused(clean_run):
         optimize_on_fit(fit, other, "g")
     with pytest.raises(ValueError, match="of the None design space"):
         optimize_on_fit([1, 2], SPACE, "g")
+    for growth in ("5 %", float("nan"), -1.0):
+        with pytest.raises(ValueError, match="^growth: expected a fraction above -1"):
+            optimize_on_fit(fit, SPACE, "g", limited=("y",), growth=growth)
