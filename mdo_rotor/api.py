@@ -23,6 +23,7 @@ from .components.surrogates.smt_adapter import SMTSurrogate
 from .components.surrogates.strain_ann import StrainANN, train_strain_ann, validate_strain_ann
 from .components.surrogates.strain_ann_comp import StrainANNComp
 from .components.surrogates.surrogate_comp import SurrogateComp
+from .components.trim.axis_loads_comp import BladeLoadsAtAxisComp
 from .components.trim.load_index_comp import HubLoadIndexComp
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
@@ -78,7 +79,7 @@ from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, op
                                      surface_values)
 
 __all__ = [
-    "BaselineAnalysis",
+    "BaselineAnalysis", "BladeLoadsAtAxisComp",
     "surface_slice", "write_n2", "convergence_plot", "figure_file", "grouped_bars",
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",

@@ -109,7 +109,9 @@ def test_two_cell_spar_partials():
 
 def test_blade_mass_properties_of_a_uniform_blade():
     """A uniform blade of mass m per length from e to R: mass m (R - e), polar inertia of N_b
-    blades N_b m (R^3 - e^3)/3, root centrifugal force Omega^2 m (R^2 - e^2)/2 and stress over A."""
+    blades N_b m (R^3 - e^3)/3, one blade's inertia about its root m (R - e)^3/3 (seed 001's
+    autorotational inertia W L^2/3, digest section 6.3), root centrifugal force
+    Omega^2 m (R^2 - e^2)/2 and stress over A."""
     rotor = load("murugan2005_rotor")
     m, area, e, R = 6.46, 2.0e-4, rotor.structural_root, rotor.radius
     problem = check_partials(BladeMassComp(rotor=rotor, num_elements=5, stress=True),
@@ -117,6 +119,7 @@ def test_blade_mass_properties_of_a_uniform_blade():
     omega = rotor.rotor_speed
     assert problem.get_val("blade_mass")[0] == pytest.approx(m * (R - e), rel=1e-12)
     assert problem.get_val("rotor_polar_inertia")[0] == pytest.approx(rotor.num_blades * m * (R**3 - e**3) / 3, rel=1e-12)
+    assert problem.get_val("blade_inertia_about_root")[0] == pytest.approx(m * (R - e) ** 3 / 3, rel=1e-12)
     assert problem.get_val("root_centrifugal_force")[0] == pytest.approx(omega**2 * m * (R**2 - e**2) / 2, rel=1e-12)
     assert problem.get_val("root_centrifugal_stress")[0] == pytest.approx(omega**2 * m * (R**2 - e**2) / 2 / area,
                                                                           rel=1e-12)

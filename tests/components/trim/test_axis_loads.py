@@ -1,0 +1,53 @@
+"""BladeLoadsAtAxisComp: the root loads moved to the rotation axis by r x F (closed form) and its
+analytic partials (check_partials)."""
+
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_partials
+
+from mdo_rotor.components.trim.axis_loads_comp import BladeLoadsAtAxisComp, transfer_matrix
+
+
+def problem_with(cos, sin, offset=0.157):
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("axis", BladeLoadsAtAxisComp(max_harmonic=cos.shape[0] - 1, offset=offset),
+                                promotes=["*"])
+    problem.setup(force_alloc_complex=True)
+    problem.set_val("root_loads_cos", cos)
+    problem.set_val("root_loads_sin", sin)
+    problem.run_model()
+    return problem
+
+
+def test_moments_about_the_axis_are_the_root_moments_plus_r_cross_f():
+    """r = (e, 0, 0): r x F = (0, -e Fz, e Fy), so a pure vertical shear Fz at the hinge gives a flap moment
+    -e Fz at the axis and a pure in-plane shear Fy a lag moment e Fy; forces and the torsion are unchanged."""
+    rng = np.random.default_rng(2)
+    cos, sin = rng.normal(size=(5, 6)), rng.normal(size=(5, 6))
+    e = 0.157
+    problem = problem_with(cos, sin, e)
+    axis_cos = problem.get_val("axis_loads_cos")
+    assert axis_cos[:, :4] == pytest.approx(cos[:, :4], rel=1e-15)
+    assert axis_cos[:, 4] == pytest.approx(cos[:, 4] - e * cos[:, 2], rel=1e-14)
+    assert axis_cos[:, 5] == pytest.approx(cos[:, 5] + e * cos[:, 1], rel=1e-14)
+    force = np.array([1.0, 2.0, 3.0])
+    moment_of_force = np.cross([e, 0.0, 0.0], force)
+    assert (transfer_matrix(e) @ np.r_[force, 0, 0, 0])[3:] == pytest.approx(moment_of_force, abs=1e-15)
+
+
+def test_amplitudes_and_the_mean():
+    cos = np.zeros((3, 6))
+    sin = np.zeros((3, 6))
+    cos[0, 2], cos[2, 2], sin[2, 2] = -4.0, 3.0, 4.0          # mean -4, 2/rev amplitude 5 of Fz
+    problem = problem_with(cos, sin, 0.5)
+    amplitude = problem.get_val("axis_loads_nrev")
+    assert amplitude[0, 2] == -4.0 and amplitude[2, 2] == pytest.approx(5.0, rel=1e-15)
+    assert amplitude[2, 4] == pytest.approx(0.5 * 5.0, rel=1e-15)                # |My| = e |Fz|
+    assert amplitude[1, :] == pytest.approx(np.zeros(6), abs=0.0)
+
+
+def test_partials():
+    rng = np.random.default_rng(3)
+    problem = problem_with(rng.normal(size=(9, 6)), rng.normal(size=(9, 6)))
+    assert_check_partials(problem.check_partials(method="cs", out_stream=None), atol=1e-10, rtol=1e-10)
