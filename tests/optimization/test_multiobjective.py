@@ -308,6 +308,21 @@ def test_global_criterion_pre_runs_and_optimum():
         assert_on_front(result.design, [result.objective_values[0], abs(result.objective_values[1])], tol=1e-6)
 
 
+def test_global_criterion_runs_are_recorded_apart(tmp_path):
+    """A recorder shared by the pre-runs and the criterion run keeps every run's cases: their names
+    carry the run's prefix, so none overwrites another's (a repeated iteration coordinate would)."""
+    problem = analytic_problem(0.9, 0.0)
+    formulation = global_criterion(problem, ["f1", "f2"], CONSTRAINTS)
+    problem.driver.add_recorder(om.SqliteRecorder(str(tmp_path / "cases.sql")))
+    problem.setup()
+    run_global_criterion(problem, formulation)
+    problem.cleanup()
+    names = om.CaseReader(str(tmp_path / "cases.sql")).list_cases("driver", recurse=False, out_stream=None)
+    assert len(names) == len(set(names))
+    for prefix in ("f1 alone", "f2 alone", "global criterion"):
+        assert any(name.startswith(prefix) for name in names), prefix
+
+
 def test_global_criterion_with_given_ideals_skips_the_pre_runs():
     problem = analytic_problem(0.9, 0.0)
     formulation = global_criterion(problem, ["f1", "f2"], CONSTRAINTS)

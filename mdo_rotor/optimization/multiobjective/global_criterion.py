@@ -171,7 +171,9 @@ def run_global_criterion(problem, formulation, ideal_values=None) -> GlobalCrite
     design, optimize each objective alone (the ``NOBJ`` prior optimizations giving
     ``F_k(Phi_k*)``; each objective divided by its starting magnitude, a maximized one negated),
     then minimize Eq. 1 from the same start. ``ideal_values`` (one per objective) skips the
-    pre-runs. The model is left at the criterion's optimum."""
+    pre-runs. The model is left at the criterion's optimum. Each run's recorded cases are named
+    apart by their prefix (``"<objective> alone"``, ``"global criterion"``), so that no run's
+    cases overwrite another's in a shared recorder."""
     if not isinstance(formulation, GlobalCriterion):
         raise TypeError(f"run_global_criterion needs the GlobalCriterion returned by global_criterion; "
                         f"got {formulation!r}")
@@ -188,7 +190,7 @@ def run_global_criterion(problem, formulation, ideal_values=None) -> GlobalCrite
             weights[k] = objective.sign / magnitude[k]
             _restore_design(problem, start)
             formulation.set_stage(problem, weights)
-            success.append(_driver_success(problem.run_driver()))
+            success.append(_driver_success(problem.run_driver(case_prefix=f"{objective.name} alone")))
             problem.run_model()
             ideal[k] = formulation.objective_values(problem)[k]
             designs.append(_design_snapshot(problem))
@@ -207,7 +209,7 @@ def run_global_criterion(problem, formulation, ideal_values=None) -> GlobalCrite
                              f"must be finite and clearly non-zero (shift the objective, e.g. F + c)")
     formulation.set_stage(problem, np.r_[np.zeros(n), 1.0], ideal=ideal)
     _restore_design(problem, start)
-    final_success = _driver_success(problem.run_driver())
+    final_success = _driver_success(problem.run_driver(case_prefix="global criterion"))
     problem.run_model()
     return GlobalCriterionResult(ideal.copy(), designs, success, formulation.objective_values(problem),
                                  formulation.criterion(problem), _design_snapshot(problem), final_success)

@@ -271,7 +271,7 @@ def run_ks_cycles(problem, envelope, *, max_cycles=20, rho=None, tol=1e-3, conve
     problem.run_model()
     for cycle in range(max_cycles):
         envelope.update_normalisation(problem, rho=_rho_for_cycle(rho, cycle, history, envelope.rho))
-        success = _driver_success(problem.run_driver())
+        success = _driver_success(problem.run_driver(case_prefix=f"K-S cycle {cycle}"))   # cases named apart
         problem.run_model()               # the driver's final design, whatever the driver: next cycle's start
         entry = KSCycle(cycle, envelope.rho, envelope.reference.copy(), envelope.max_constraint_start,
                         envelope.objective_values(problem), envelope.max_constraint(problem),

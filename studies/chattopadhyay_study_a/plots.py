@@ -1,0 +1,69 @@
+"""Figures of study A from its results: the objective histories per cycle (the report's Figs. 6-7),
+and the spanwise chord, lag stiffness, nonstructural weight and centrifugal stress of the
+reference and the three optima (Figs. 2-4)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from mdo_rotor.api import figure_file, load
+
+from . import analysis
+from .paper import METHODS
+
+LABELS = {"reference": "reference", "global_criterion": "global criterion", "min_sum_beta": "Min Sum-beta",
+          "ks": "K-S"}
+
+
+def objective_histories(results: dict, path: Path) -> None:
+    """f_z and f_x over their reference values, cycle by cycle, for each formulation."""
+    reference = results["reference"]["values"]
+    with figure_file(path, (11, 4.2), ncols=2) as (_, axes):
+        for method in METHODS:         # the global criterion: its own run, after the two pre-runs
+            history = [entry for entry in results["methods"][method]["history"]
+                       if method != "global_criterion" or entry["run"] == "global criterion"]
+            for axis, name in zip(axes, analysis.OBJECTIVES):
+                axis.plot([entry[name] / reference[name] for entry in history], "o-", markersize=3,
+                          label=LABELS[method])
+        titles = ("4/rev vertical root shear", "3/rev in-plane root shear")
+        for axis, name, title in zip(axes, analysis.OBJECTIVES, titles):
+            axis.axhline(1.0, color="grey", linewidth=0.8)
+            axis.set(xlabel="cycle", ylabel=f"{name} / reference",
+                     title=title)
+            axis.legend(fontsize=8)
+
+
+def spanwise_properties(results: dict, path: Path) -> None:
+    """Chord (Eq. 7), lag stiffness EI_xx (Eq. 9), nonstructural weight per segment and the
+    segment centrifugal stress of the reference and the optima."""
+    rotor = load(analysis.ROTOR)
+    r_over_R = np.linspace(rotor.structural_root / rotor.radius, 1.0, 60)
+    segments = np.linspace(rotor.structural_root / rotor.radius, 1.0, analysis.NUM_SEGMENTS + 1)
+    designs = {"reference": (results["reference"]["design"], results["reference"]["values"]),
+               **{method: (results["methods"][method]["design"], results["methods"][method]["values"])
+                  for method in METHODS}}
+    with figure_file(path, (11, 7.5), ncols=2) as (figure, _):
+        axes = figure.subplots(2, 2).ravel()
+        for label, (design, values) in designs.items():
+            chord_ratio = r_over_R * (design["inverse_taper"] - 1.0) + 1.0
+            axes[0].plot(r_over_R, design["c_r"] * chord_ratio, label=LABELS[label])
+            axes[1].plot(r_over_R, design["EI_xxr"] * chord_ratio**4, label=LABELS[label])
+            axes[2].stairs(design["nonstructural_weight_lb_per_ft"], segments, label=LABELS[label])
+            axes[3].plot(segments[:-1], np.asarray(values["segment_stress_lb_per_ft2"]) / 1e6, "o-",
+                         label=LABELS[label])
+        axes[3].axhline(analysis.PUBLISHED["allowable_stress_lb_per_ft2"] / 1e6, color="grey", linestyle="--",
+                        label="allowable")
+        for axis, ylabel in zip(axes, ("chord (ft)", "EI_xx, lag (lb ft^2)", "nonstructural weight (lb/ft)",
+                                       "centrifugal stress (10^6 lb/ft^2)")):
+            axis.set(xlabel="r/R", ylabel=ylabel)
+            axis.legend(fontsize=7)
+
+
+def make_plots(results: dict, out: Path) -> list:
+    """The figures into ``out``; returns their file names."""
+    files = {"objective_histories.png": objective_histories, "spanwise_properties.png": spanwise_properties}
+    for name, draw in files.items():
+        draw(results, Path(out) / name)
+    return list(files)

@@ -1,0 +1,113 @@
+"""The Markdown report of study A: each of the report's Tables 1 and 2 and its objective changes
+beside ours (ours, report, difference, reason), from the study's results (``run.py``)."""
+
+from __future__ import annotations
+
+from mdo_rotor.api import Comparison, Section, Table, render_markdown
+from mdo_rotor.api import number as _f
+
+from . import analysis
+from .paper import METHODS, PUBLISHED, TABLE_1, TABLE_2
+from .plots import LABELS
+
+REASONS = {
+    "loads": "our root loads come from a linear-inflow analysis without a wake, so the 3/rev and 4/rev airloads "
+             "come only from the blade's motion at the low harmonics: the vibratory root loads are smaller than "
+             "CAMRAD's and far more sensitive to the modes and the chord, so the same formulations reduce them "
+             "by more, to other optima (a finite-state wake, Peters-He, would give the higher-harmonic inflow)",
+    "calibration": "our nonstructural weights are fitted (the report plots but does not tabulate them): weight "
+                   "and inertia exactly, the frequencies as close as the generic blade allows in the windows",
+    "bounds": "the report gives no side bounds but the inverse taper's 1.33; ours (README) let the root chord "
+              "and stiffnesses move 30 %, and several optima sit on them",
+}
+TABLE_1_ROWS = {"f3": ("f3 (per rev)", 2), "f4": ("f4 (per rev)", 2), "f5": ("f5 (per rev)", 2),
+                "f6": ("f6 (per rev)", 2), "autorotational_inertia": ("AI (lb-ft^2)", 2),
+                "weight": ("W (lb)", 2), "f_r": ("3/rev f_r (lb)", 3), "m_x": ("3/rev m_x (lb-ft)", 3),
+                "m_c": ("3/rev m_c (lb-ft)", 3), "m_z": ("4/rev m_z (lb-ft)", 3), "thrust": ("T (lb)", 2)}
+TABLE_2_ROWS = {"EI_xxr": ("EI_xxr, lag (lb-ft^2)", 1), "EI_zzr": ("EI_zzr, flap (lb-ft^2)", 1),
+                "GJ_r": ("GJ_r (lb-ft^2)", 1), "k_r": ("k_r (ft)", 3), "inverse_taper": ("inverse taper", 3),
+                "c_r": ("c_r (ft)", 3)}
+
+
+def _sentence(text: str) -> str:
+    return text[0].upper() + text[1:] + "."
+
+
+def _table_1_value(values: dict, row: str):
+    if row in analysis.WINDOW_MODES:
+        return values["frequencies_per_rev"][row]
+    return {"autorotational_inertia": values["autorotational_inertia_lb_ft2"], "weight": values["weight_lb"],
+            "thrust": values["thrust_lb"]}.get(row, values.get(row))
+
+
+def _outcome(result: dict) -> str:
+    verdict = "converged" if result["success"] else f"not converged ({result['message']})"
+    return f"{result['cycles']} cycles and {result['analyses']} analyses, {verdict}"
+
+
+def summary(results: dict) -> Section:
+    rows = [Comparison(f"{LABELS[method]}: {name} change (%)",
+                       results["methods"][method]["objective_change_percent"][name],
+                       PUBLISHED["objective_change_percent"][method][name], "our loads: see below", digits=1)
+            for method in METHODS for name in analysis.OBJECTIVES]
+    outcome = "; ".join(f"{LABELS[m]} {_outcome(results['methods'][m])}" for m in METHODS)
+    worst = max(results["methods"][m]["max_constraint_violation"] for m in METHODS)
+    feasibility = ("every optimum satisfies every constraint" if worst <= 0.0
+                   else f"no optimum violates a constraint by more than {100 * worst:.2g} % of its bound")
+    return Section("Summary", rows, f"From the calibrated reference, {feasibility}: {outcome}. "
+                   + _sentence(REASONS["loads"]))
+
+
+def reference(results: dict) -> Section:
+    values = results["reference"]["values"]
+    rows = [(label, _f(TABLE_1[row]["reference"], digits), _f(_table_1_value(values, row), digits))
+            for row, (label, digits) in TABLE_1_ROWS.items()]
+    calibration = results["reference"]["calibration"]
+    return Section(
+        "The reference blade (Tables 1-2, reference columns)",
+        Table(("quantity", "report", "ours"), rows),
+        "Table 2's reference design with nonstructural weights "
+        + ", ".join(f"{w:.3f}" for w in calibration["nonstructural_weight_lb_per_ft"])
+        + " lb/ft (root to tip segments): " + REASONS["calibration"] + ". The root loads are ours, "
+        "not the report's: the load constraints keep Table 1's ratio of bound to reference about our own "
+        "reference values (README).")
+
+
+def _bounds(entry: dict, row: str, digits: int, reference: dict) -> str:
+    """The report's bounds, and for the load rows ours (Table 1's ratio about our reference)."""
+    lower, upper = (entry.get(side) for side in ("lower", "upper"))
+    printed = (f"{_f(lower, digits)} to {_f(upper, digits)}" if lower is not None and upper is not None
+               else f">= {_f(lower, digits)}" if lower is not None else f"<= {_f(upper, digits)}")
+    if row not in analysis.LOAD_CONSTRAINTS:
+        return printed
+    return f"{printed} (ours: {_f(reference[row] * entry['upper'] / entry['reference'], digits)})"
+
+
+def constraints_table(results: dict) -> Section:
+    columns = ["quantity", "bounds"] + [f"{LABELS[m]}, {who}" for m in METHODS for who in ("ours", "report")]
+    reference = results["reference"]["values"]
+    rows = [[label, _bounds(TABLE_1[row], row, digits, reference)]
+            + [cell for method in METHODS for cell in (_f(_table_1_value(results["methods"][method]["values"], row),
+                                                          digits), _f(TABLE_1[row].get(method), digits))]
+            for row, (label, digits) in TABLE_1_ROWS.items()]
+    return Section("Constraints at the optima (Table 1)", Table(columns, rows),
+                   "The load rows differ in magnitude from the report's; their bounds are ours (README).")
+
+
+def design_table(results: dict) -> Section:
+    columns = ["variable", "reference"] + [f"{LABELS[m]}, {who}" for m in METHODS for who in ("ours", "report")]
+    rows = [[label, _f(TABLE_2[name]["reference"], digits)]
+            + [cell for method in METHODS for cell in (_f(results["methods"][method]["design"][name], digits),
+                                                        _f(TABLE_2[name][method], digits))]
+            for name, (label, digits) in TABLE_2_ROWS.items()]
+    return Section("Design variables at the optima (Table 2)", Table(columns, rows), _sentence(REASONS["bounds"]))
+
+
+def markdown(results: dict) -> str:
+    run = "quick (coarser rotor model, fewer cycles)" if results["quick"] else "full"
+    preamble = (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
+                "Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, "
+                + ", ".join(f"`{name}`" for name in results["figures"]) + ".")
+    sections = (summary, reference, constraints_table, design_table)
+    return render_markdown("Chattopadhyay & McCarthy, study A: multiobjective blade design, reproduced",
+                           [section(results) for section in sections], preamble)
