@@ -38,9 +38,11 @@ from .optimization.optimal_trim import CT_SIGMA_MARGIN_REF, native_trim, optimal
 from .optimization.multiobjective import (
     Constraint,
     Objective,
+    epsilon_constraint,
     global_criterion,
     ks_envelope,
     min_sum_beta,
+    run_epsilon_sweep,
     run_global_criterion,
     run_ks_cycles,
 )
@@ -73,6 +75,7 @@ from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
 from .study.printed_optimum import reoptimize_printed_surfaces
 from .study.published import read_published
+from .study.responses import add_selected_outputs, constraint_margins, recorded_cycles
 from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
 from .study.registry import Study, available_studies, find_study
 from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, optimum_summary, start_points,
@@ -84,7 +87,8 @@ __all__ = [
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
-    "hub_load_amplitudes", "mode_table", "modes_of_kind",
+    "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
+    "add_selected_outputs", "constraint_margins", "recorded_cycles",
     "design_summary", "evaluate_laminate_design", "group_counts", "ply_counts",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",

@@ -6,6 +6,8 @@
   fit summaries;
 - :mod:`.coded_doe`: designs of experiments over a coded space and their fitted surfaces;
 - :mod:`.rotor_results`: mode tables and hub load amplitudes of a run rotor model;
+- :mod:`.responses`: named responses picked out of array outputs, constraint margins, the cycles
+  an optimizer recorded;
 - :mod:`.figures`: figure files, grouped bars, convergence histories, surface slices, the N2;
 - :mod:`.comparison`: ours-beside-the-paper Markdown tables and agreement with printed digits;
 - :mod:`.published`: published tables read from the data file beside a study;

@@ -16,11 +16,13 @@ from matplotlib.figure import Figure
 
 
 @contextmanager
-def figure_file(path, figsize=(8.0, 4.0), ncols: int = 1, dpi: int = 120):
-    """``(figure, axes)`` with ``ncols`` axes side by side (one axis for 1), written to ``path``
-    (PNG at ``dpi``, tight layout) when the block ends without an error."""
+def figure_file(path, figsize=(8.0, 4.0), ncols: int = 1, dpi: int = 120, nrows: int = 1):
+    """``(figure, axes)`` with ``nrows`` x ``ncols`` axes (one axis for 1 x 1, a flat array
+    otherwise), written to ``path`` (PNG at ``dpi``, tight layout) when the block ends without an
+    error."""
     figure = Figure(figsize=figsize)
-    yield figure, figure.subplots(1, ncols)
+    axes = figure.subplots(nrows, ncols)
+    yield figure, axes if nrows * ncols == 1 else axes.ravel()
     figure.tight_layout()
     figure.savefig(path, dpi=dpi)
 

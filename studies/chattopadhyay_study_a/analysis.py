@@ -14,7 +14,7 @@ import openmdao.api as om
 from scipy.optimize import minimize
 
 from mdo_rotor.api import (BladeLoadsAtAxisComp, Constraint, GenericStiffnessBladeComp, Objective,
-                           TaperedChordComp, TrimmedRotorGroup, load)
+                           TaperedChordComp, TrimmedRotorGroup, add_selected_outputs, load)
 
 from .paper import PUBLISHED, TABLE_1, TABLE_2
 
@@ -83,19 +83,12 @@ def build_problem(quick: bool, nonstructural_mass, name: str = "chattopadhyay_a"
                         promotes=["*"])
     model.add_subsystem("axis", BladeLoadsAtAxisComp(max_harmonic=2 * rotor.num_blades,
                                                      offset=float(rotor.structural_root)), promotes=["*"])
-    for response, (frame, harmonic, component) in LOADS.items():
-        model.add_subsystem(f"{response}_load", om.ExecComp(f"{response} = value", has_diag_partials=True,
-                                                            **{response: {"units": LOAD_UNITS[response]}}),
-                            promotes_outputs=[response])          # the harmonics are in N and N m
-        model.connect(f"{frame}_loads_nrev", f"{response}_load.value", src_indices=[harmonic * 6 + component],
-                      flat_src_indices=True)
-    picks = {"window_frequencies": ("frequencies_per_rev", list(WINDOW_MODES.values()), None),
-             "segment_stress": ("centrifugal_stress", _segment_stress_elements(discretisation["num_elements"]), "Pa")}
-    for response, (source, indices, units) in picks.items():
-        entries = {"shape": len(indices), "units": units}
-        model.add_subsystem(f"{response}_pick", om.ExecComp("y = x", x=entries, y=entries, has_diag_partials=True),
-                            promotes_outputs=[("y", response)])
-        model.connect(source, f"{response}_pick.x", src_indices=indices)
+    selections = {name: (f"{frame}_loads_nrev", harmonic * 6 + component, LOAD_UNITS[name])
+                  for name, (frame, harmonic, component) in LOADS.items()}
+    selections["window_frequencies"] = ("frequencies_per_rev", list(WINDOW_MODES.values()), None)
+    selections["segment_stress"] = ("centrifugal_stress", _segment_stress_elements(discretisation["num_elements"]),
+                                    "Pa")
+    add_selected_outputs(model, selections, unitless_sources=("root_loads_nrev", "axis_loads_nrev"))
     return problem
 
 

@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from mdo_rotor.api import (SAODriver, global_criterion, json_ready, ks_envelope, min_sum_beta, run_global_criterion)
+from mdo_rotor.api import (SAODriver, constraint_margins, epsilon_constraint, global_criterion, json_ready,
+                           ks_envelope, min_sum_beta, recorded_cycles, run_epsilon_sweep, run_global_criterion)
 
 from . import analysis
 from .paper import METHODS, PUBLISHED, TABLE_1
@@ -22,6 +23,8 @@ from .paper import METHODS, PUBLISHED, TABLE_1
 SAO_SETTINGS = {"approximation": "linear", "move_limit": 0.15, "move_limit_min": 1e-3, "move_limit_shrink": 0.5,
                 "tol": 1e-3, "converge_cycles": 3, "feasibility_tol": 1e-3}
 MAX_CYCLES = {"full": 40, "quick": 12}
+# The Pareto front beyond the report: f_z minimized with f_x at most these fractions of its reference
+FRONT_LEVELS = {"full": (0.45, 0.55, 0.65, 0.75, 0.85, 0.95), "quick": (0.5, 0.8)}
 RECORDED = ["f_z", "f_x", *analysis.LOAD_CONSTRAINTS, "window_frequencies", "thrust", "blade_mass",
             "blade_inertia_about_root", "segment_stress"]
 
@@ -65,6 +68,10 @@ def _formulation_problem(method: str, quick: bool, calibration: dict, reference:
                                   rho=PUBLISHED["settings"]["ks_rho"], constraints_to_driver=True)
         problem.driver = _driver(quick, recorder_path, composite_objective=formulation)
         problem.driver.options["cycle_callback"] = formulation.update_normalisation
+    elif method == "pareto_front":
+        objectives = analysis.objectives()
+        formulation = epsilon_constraint(problem, objectives, constraints, primary=0)
+        problem.driver = _driver(quick, recorder_path)
     else:
         raise ValueError(f"method: unknown formulation {method!r}; expected one of {METHODS}")
     problem.setup()
@@ -90,38 +97,6 @@ def reference_analysis(quick: bool = False) -> dict:
                        "design": analysis.design_in_report_units(design)})
 
 
-def _constraint_table(problem, constraints) -> tuple[list, float]:
-    """Per constraint side: ``name``, ``side``, ``value``, ``bound`` (SI) and the normalized margin
-    ``-(g)`` (``g = +-(f - bound)/|bound|``, positive inside), with the largest normalized violation."""
-    rows, worst = [], -np.inf
-    for constraint in constraints:
-        value = np.atleast_1d(problem.get_val(constraint.name)).astype(float)
-        for side, sign, bound, scale in constraint.sides():
-            g = sign * (value - bound) / scale
-            worst = max(worst, float(np.max(g)))
-            rows.append({"name": constraint.name, "side": side, "value": value.tolist(), "bound": bound.tolist(),
-                         "normalized_margin": (-g).tolist()})
-    return rows, worst
-
-
-def _recorded_cycles(recorder_path: Path) -> tuple[list, int]:
-    """The recorded cycle points (the SAO driver's ``cycle k:`` cases) in order, each with its run
-    (the global criterion's ``f_z alone``, ``f_x alone`` and ``global criterion``; the case names'
-    prefix), its message and the two objectives (lb), and the number of exact analyses recorded
-    (every other case)."""
-    reader = om.CaseReader(str(recorder_path))
-    history, analyses = [], 0
-    for case in reader.get_cases("driver", recurse=False):
-        if not (case.msg or "").startswith("cycle"):
-            analyses += 1
-            continue
-        history.append({"case": case.name, "run": case.name.partition("rank0:")[0].rstrip("_") or "optimization",
-                        "message": case.msg,
-                        **{name: float(np.ravel(case.get_val(name))[0]) / analysis.LBF
-                           for name in analysis.OBJECTIVES}})
-    return history, analyses
-
-
 def run_method(method: str, quick: bool, out_dir, reference: dict) -> dict:
     """One formulation from the reference to its optimum (README: optimizer), recorded in
     ``out_dir/<method>_cases.sql``. Returns ``success`` (the driver's verdict: converged and
@@ -129,6 +104,8 @@ def run_method(method: str, quick: bool, out_dir, reference: dict) -> dict:
     ``max_constraint_violation`` (normalized; at most 0 when feasible), ``values`` (report units),
     ``design`` (Table 2's units), ``cycles``, ``analyses``, ``history`` (per cycle), ``seconds``
     and, for the global criterion, its ``ideal`` single-objective optima."""
+    if method not in METHODS:
+        raise ValueError(f"method: unknown formulation {method!r}; expected one of {METHODS}")
     path = Path(out_dir) / f"{method}_cases.sql"
     path.parent.mkdir(parents=True, exist_ok=True)
     problem, formulation, constraints = _formulation_problem(method, quick, reference["calibration"], reference,
@@ -146,13 +123,13 @@ def run_method(method: str, quick: bool, out_dir, reference: dict) -> dict:
     problem.run_model()
     seconds = time.perf_counter() - started
     driver = problem.driver
-    table, worst = _constraint_table(problem, constraints)
+    table, worst = constraint_margins(problem, constraints)
     objectives = {name: float(problem.get_val(name)[0]) for name in analysis.OBJECTIVES}
     design = {name: np.asarray(problem.get_val(name)).tolist() if name == "nonstructural_mass"
               else float(problem.get_val(name)[0]) for name in analysis.DESIGN_VARIABLES}
     values = analysis.report_values(problem)
     problem.cleanup()
-    history, analyses = _recorded_cycles(path)
+    history, analyses = recorded_cycles(path, {name: "lbf" for name in analysis.OBJECTIVES})
     return json_ready({
         "method": method, "success": success, "message": driver.message,
         "objective_change_percent": {name: 100.0 * (objectives[name] / reference["loads"][name] - 1.0)
@@ -161,3 +138,32 @@ def run_method(method: str, quick: bool, out_dir, reference: dict) -> dict:
         "constraints": table, "max_constraint_violation": worst, "values": values, "design_si": design,
         "design": analysis.design_in_report_units(design), "cycles": len(history), "analyses": analyses,
         "history": history, "seconds": seconds, **extra})
+
+
+def run_pareto_front(quick: bool, out_dir, reference: dict) -> dict:
+    """The Pareto front of f_z and f_x by the epsilon-constraint method (beyond the report): f_z
+    minimized under the 21 constraints with f_x at most each of ``FRONT_LEVELS`` times its
+    reference value, each point from the reference, recorded in ``out_dir/pareto_front_cases.sql``.
+    Returns ``levels`` and ``points`` (per level: ``objective_change_percent``, ``success``,
+    ``max_constraint_violation`` over the 21 constraints, ``design``), ``seconds``."""
+    path = Path(out_dir) / "pareto_front_cases.sql"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    problem, formulation, constraints = _formulation_problem("pareto_front", quick, reference["calibration"],
+                                                             reference, path)
+    levels = FRONT_LEVELS["quick" if quick else "full"]
+    started = time.perf_counter()
+    points = []
+    for level, point in zip(levels, run_epsilon_sweep(problem, formulation,
+                                                      [fraction * reference["loads"]["f_x"] for fraction in levels])):
+        analysis.set_design(problem, point.design)
+        problem.run_model()
+        _, worst = constraint_margins(problem, constraints)
+        points.append({"level": level, "success": point.success,
+                       "objective_change_percent": {name: 100.0 * (value / reference["loads"][name] - 1.0)
+                                                    for name, value in zip(analysis.OBJECTIVES, point.objectives)},
+                       "max_constraint_violation": max(worst, point.max_margin),
+                       "design": analysis.design_in_report_units({name: np.asarray(value).tolist()
+                                                                  if name == "nonstructural_mass" else float(value[0])
+                                                                  for name, value in point.design.items()})})
+    problem.cleanup()
+    return json_ready({"levels": list(levels), "points": points, "seconds": time.perf_counter() - started})

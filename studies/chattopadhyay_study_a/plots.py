@@ -1,6 +1,6 @@
 """Figures of study A from its results: the objective histories per cycle (the report's Figs. 6-7),
-and the spanwise chord, lag stiffness, nonstructural weight and centrifugal stress of the
-reference and the three optima (Figs. 2-4)."""
+the spanwise chord, lag stiffness, nonstructural weight and centrifugal stress of the reference and
+the three optima (Figs. 2-4), and the Pareto front with the three optima on it (beyond the report)."""
 
 from __future__ import annotations
 
@@ -44,8 +44,7 @@ def spanwise_properties(results: dict, path: Path) -> None:
     designs = {"reference": (results["reference"]["design"], results["reference"]["values"]),
                **{method: (results["methods"][method]["design"], results["methods"][method]["values"])
                   for method in METHODS}}
-    with figure_file(path, (11, 7.5), ncols=2) as (figure, _):
-        axes = figure.subplots(2, 2).ravel()
+    with figure_file(path, (11, 7.5), ncols=2, nrows=2) as (_, axes):
         for label, (design, values) in designs.items():
             chord_ratio = r_over_R * (design["inverse_taper"] - 1.0) + 1.0
             axes[0].plot(r_over_R, design["c_r"] * chord_ratio, label=LABELS[label])
@@ -61,9 +60,27 @@ def spanwise_properties(results: dict, path: Path) -> None:
             axis.legend(fontsize=7)
 
 
+def pareto_front(results: dict, path: Path) -> None:
+    """The epsilon-constraint front of f_z and f_x (over their reference values) with the three
+    formulations' optima and the reference."""
+    points = [p for p in results["pareto_front"]["points"] if p["max_constraint_violation"] <= 1e-3]
+    with figure_file(path, (6.5, 5)) as (_, axis):
+        axis.plot([1 + p["objective_change_percent"]["f_x"] / 100 for p in points],
+                  [1 + p["objective_change_percent"]["f_z"] / 100 for p in points], "k.-",
+                  label="front (epsilon constraint)")
+        for method in METHODS:
+            change = results["methods"][method]["objective_change_percent"]
+            axis.plot(1 + change["f_x"] / 100, 1 + change["f_z"] / 100, "o", markersize=8, label=LABELS[method])
+        axis.plot(1.0, 1.0, "s", color="grey", label="reference")
+        axis.set(xlabel="f_x / reference (3/rev in-plane root shear)", ylabel="f_z / reference (4/rev vertical)",
+                 title="What each formulation trades")
+        axis.legend(fontsize=8)
+
+
 def make_plots(results: dict, out: Path) -> list:
     """The figures into ``out``; returns their file names."""
-    files = {"objective_histories.png": objective_histories, "spanwise_properties.png": spanwise_properties}
+    files = {"objective_histories.png": objective_histories, "spanwise_properties.png": spanwise_properties,
+             "pareto_front.png": pareto_front}
     for name, draw in files.items():
         draw(results, Path(out) / name)
     return list(files)

@@ -103,11 +103,27 @@ def design_table(results: dict) -> Section:
     return Section("Design variables at the optima (Table 2)", Table(columns, rows), _sentence(REASONS["bounds"]))
 
 
+def front(results: dict) -> Section:
+    rows = [(f"{point['level']:.2f}", _f(point["objective_change_percent"]["f_x"], 1),
+             _f(point["objective_change_percent"]["f_z"], 1), "yes" if point["success"] else "no",
+             _f(100 * point["max_constraint_violation"], 3)) for point in results["pareto_front"]["points"]]
+    optima = "; ".join(f"{LABELS[m]} f_x {_f(results['methods'][m]['objective_change_percent']['f_x'], 1)} %, "
+                       f"f_z {_f(results['methods'][m]['objective_change_percent']['f_z'], 1)} %" for m in METHODS)
+    return Section(
+        "Beyond the report: the Pareto front of f_z and f_x",
+        Table(("f_x level (of the reference)", "f_x change (%)", "f_z change (%)", "converged",
+               "largest violation (% of bound)"), rows,
+              "f_z minimized under the 21 constraints with f_x held below each level (epsilon constraint), each "
+              "point from the reference:"),
+        f"The formulations' optima: {optima} (`pareto_front.png`). A point of the front below-left of an optimum "
+        "dominates it: that formulation stopped at a local optimum or short of the front.")
+
+
 def markdown(results: dict) -> str:
     run = "quick (coarser rotor model, fewer cycles)" if results["quick"] else "full"
     preamble = (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
                 "Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, "
                 + ", ".join(f"`{name}`" for name in results["figures"]) + ".")
-    sections = (summary, reference, constraints_table, design_table)
+    sections = (summary, reference, constraints_table, design_table, front)
     return render_markdown("Chattopadhyay & McCarthy, study A: multiobjective blade design, reproduced",
                            [section(results) for section in sections], preamble)

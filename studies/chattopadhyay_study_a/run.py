@@ -1,6 +1,7 @@
 """Seed 001's study A (Chattopadhyay & McCarthy, ch. III), end to end: the calibrated reference
-blade, the global criterion, Min Sum-beta and K-S optima on the sequential approximate optimizer,
-the report, the figures and the N2 diagram (README.md). ``mdo-rotor study run chattopadhyay_a
+blade, the global criterion, Min Sum-beta and K-S optima on the sequential approximate
+optimizer, the Pareto front of the two objectives, the report, the figures and the N2 diagram
+(README.md). ``mdo-rotor study run chattopadhyay_a
 [--quick] [--out DIR]`` or ``python -m studies.chattopadhyay_study_a.run``; writes
 ``results.json``, ``report.md``, the figures, ``n2.html`` and ``<method>_cases.sql`` to ``DIR``
 (default ``chattopadhyay_a_out/``)."""
@@ -28,6 +29,8 @@ def main(argv=None) -> dict:
             methods[method] = seconds.measure(method, formulations.run_method, method, args.quick, out, reference)
         results = {"quick": args.quick, "discretisation": analysis.grid(args.quick), "reference": reference,
                    "methods": methods}
+        results["pareto_front"] = output.partial["pareto_front"] = seconds.measure(
+            "pareto front", formulations.run_pareto_front, args.quick, out, reference)
         with seconds.timing("plots and N2"):
             results["figures"] = plots.make_plots(results, out)
             problem = analysis.build_problem(args.quick, reference["calibration"]["nonstructural_mass"])

@@ -462,3 +462,49 @@ def test_update_normalisation_refuses_a_zero_objective():
     assert isinstance(envelope, KSEnvelope)
     with pytest.raises(ValueError, match="objective 'f1' is 0.0 at the start of the cycle"):
         envelope.update_normalisation(problem)
+
+
+# -- epsilon constraint ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("level", [0.2, 0.3, 0.5, 0.9])
+def test_epsilon_constraint_points_lie_on_the_front(level):
+    """min f1 s.t. f2 <= e: for e between the individual optima's f2 (0.16 at (1, 0.6) and 2 (0.75)^2 =
+    1.125 at (0.25, 0.25)) the level is active, f2 = e, and the point is on the analytic front."""
+    from mdo_rotor.optimization.multiobjective import epsilon_constraint, run_epsilon_sweep
+
+    problem = analytic_problem(0.5, 0.5)
+    formulation = epsilon_constraint(problem, ["f1", "f2"], CONSTRAINTS)
+    problem.setup()
+    [point] = run_epsilon_sweep(problem, formulation, [level])
+    assert point.success and point.objectives[1] == pytest.approx(level, abs=1e-7)
+    assert point.max_margin == pytest.approx(0.0, abs=1e-7)
+    assert_on_front(point.design, point.objectives, tol=1e-6)
+
+
+def test_epsilon_sweep_of_a_maximized_objective_and_its_partials():
+    """Maximizing -f2 with f1 <= e (primary 1): the same front; the level component's partials exact."""
+    from mdo_rotor.optimization.multiobjective import epsilon_constraint, run_epsilon_sweep
+
+    problem = analytic_problem(0.9, 0.0)
+    formulation = epsilon_constraint(problem, ["f1", Objective("f2_negated", maximize=True)], CONSTRAINTS,
+                                     primary=1)
+    problem.setup(force_alloc_complex=True)
+    points = run_epsilon_sweep(problem, formulation, [0.2, 0.5], warm_start=True)
+    for point, level in zip(points, (0.2, 0.5)):
+        assert point.success and point.objectives[0] == pytest.approx(level, abs=1e-7)
+        assert_on_front(point.design, [point.objectives[0], -point.objectives[1]], tol=1e-6)
+    assert_check_partials(problem.check_partials(includes=["*epsilon*"], method="cs", out_stream=None))
+
+
+def test_epsilon_constraint_bad_input():
+    from mdo_rotor.optimization.multiobjective import epsilon_constraint
+
+    problem = analytic_problem()
+    with pytest.raises(ValueError, match="at least two objectives"):
+        epsilon_constraint(problem, ["f1"])
+    with pytest.raises(ValueError, match="primary: expected an objective index in 0..1"):
+        epsilon_constraint(problem, ["f1", "f2"], primary=2)
+    formulation = epsilon_constraint(problem, ["f1", "f2"])
+    problem.setup()
+    with pytest.raises(ValueError, match="levels: expected 1 finite non-zero values"):
+        formulation.set_levels(problem, [0.0])

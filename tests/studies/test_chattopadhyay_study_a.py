@@ -122,12 +122,12 @@ def study(tmp_path_factory):
 def test_quick_study_writes_its_outputs(study):
     out, results = study
     assert results["status"] == "complete"
-    for name in ("report.md", "n2.html", "objective_histories.png", "spanwise_properties.png",
-                 "global_criterion_cases.sql", "min_sum_beta_cases.sql", "ks_cases.sql"):
+    for name in ("report.md", "n2.html", "objective_histories.png", "spanwise_properties.png", "pareto_front.png",
+                 "global_criterion_cases.sql", "min_sum_beta_cases.sql", "ks_cases.sql", "pareto_front_cases.sql"):
         assert (out / name).stat().st_size > 0, name
     report = (out / "report.md").read_text()
     for section in ("## Summary", "## The reference blade", "## Constraints at the optima (Table 1)",
-                    "## Design variables at the optima (Table 2)"):
+                    "## Design variables at the optima (Table 2)", "## Beyond the report: the Pareto front"):
         assert section in report
     for key in ("weight_lb", "autorotational_inertia_lb_ft2", "thrust_lb", "frequencies_per_rev"):
         assert key in results["reference"]["values"]
@@ -145,3 +145,12 @@ def test_every_formulation_reduces_both_objectives_at_a_feasible_optimum(study, 
     assert result["cycles"] >= 2 and len(result["history"]) == result["cycles"]
     assert result["analyses"] >= result["cycles"]
     assert np.isfinite([row["normalized_margin"][0] for row in result["constraints"]]).all()
+
+
+def test_pareto_front_points_hold_their_level(study):
+    """Epsilon constraint: each front point keeps f_x at most its level (the level constraint, to the
+    driver's 0.1 % tolerance) and reduces f_z from the reference, inside the 21 constraints."""
+    for point in study[1]["pareto_front"]["points"]:
+        assert point["objective_change_percent"]["f_x"] <= 100 * (point["level"] - 1) + 0.1
+        assert point["objective_change_percent"]["f_z"] < 0.0
+        assert point["max_constraint_violation"] <= 1e-3

@@ -78,3 +78,13 @@ def test_convergence_plot_with_and_without_means(tmp_path):
     convergence_plot(path, {"run 1": (best, best * 3.0), "run 2": (best * 0.5, None)}, "generation",
                      "objective J", "GA convergence")
     assert png_size(path) == (840, 480)                # default figsize (7, 4) at 120 dpi
+
+
+def test_figure_file_with_rows_and_columns_gives_a_flat_array_of_axes(tmp_path):
+    """nrows x ncols axes, as one flat array in row order, and no others on the figure."""
+    path = tmp_path / "grid.png"
+    with figure_file(path, figsize=(6.0, 4.0), ncols=2, nrows=2, dpi=50) as (figure, axes):
+        assert len(axes) == 4 and len(figure.axes) == 4
+        for axis in axes:
+            axis.plot([0, 1], [1, 0])
+    assert path.stat().st_size > 0

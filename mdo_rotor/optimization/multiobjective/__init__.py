@@ -15,6 +15,8 @@ solves the result.
   the ``NOBJ`` single-objective pre-runs (Eq. 1's ``F_k(Phi_k*)``) and then minimizes Eq. 1.
 - :func:`min_sum_beta` -> :class:`MinSumBeta` (pseudo design variables ``beta_k``); one
   ``run_driver`` solves it.
+- :func:`epsilon_constraint` -> :class:`EpsilonConstraint` (beyond the seed: one objective
+  minimized, the others held below levels); :func:`run_epsilon_sweep` traces the Pareto front.
 - :func:`ks_envelope` -> :class:`KSEnvelope` (on ``om.KSComp``); :func:`run_ks_cycles` runs the
   outer cycles: freeze ``F_k0`` and ``g_max`` (Eq. 5) at the cycle's start design, optionally
   change the draw-down factor ``rho``, optimize, repeat. Under ``SAODriver`` pass
@@ -60,6 +62,13 @@ from .ks import (
     run_ks_cycles,
     switch_rho_when_feasible,
 )
+from .epsilon_constraint import (
+    EpsilonConstraint,
+    EpsilonLevelsComp,
+    EpsilonPoint,
+    epsilon_constraint,
+    run_epsilon_sweep,
+)
 from .min_sum_beta import (
     BetaSettings,
     MinSumBeta,
@@ -71,6 +80,9 @@ __all__ = [
     "DEFAULT_RHO",
     "BetaSettings",
     "Constraint",
+    "EpsilonConstraint",
+    "EpsilonLevelsComp",
+    "EpsilonPoint",
     "GlobalCriterion",
     "GlobalCriterionComp",
     "GlobalCriterionResult",
@@ -82,10 +94,12 @@ __all__ = [
     "ReducedObjectivesComp",
     "TargetDeviationComp",
     "criterion",
+    "epsilon_constraint",
     "global_criterion",
     "ks_envelope",
     "min_sum_beta",
     "normalised_constraints",
+    "run_epsilon_sweep",
     "run_global_criterion",
     "run_ks_cycles",
     "stage_objective",
