@@ -75,6 +75,8 @@ from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
 from .study.printed_optimum import reoptimize_printed_surfaces
 from .study.published import read_published
+from .study.multiobjective_runs import (FORMULATIONS, MultiobjectiveSetup, implied_targets, run_formulation,
+                                       run_front)
 from .study.responses import add_selected_outputs, constraint_margins, recorded_cycles
 from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
 from .study.registry import Study, available_studies, find_study
@@ -89,6 +91,7 @@ __all__ = [
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
     "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
     "add_selected_outputs", "constraint_margins", "recorded_cycles",
+    "FORMULATIONS", "MultiobjectiveSetup", "implied_targets", "run_formulation", "run_front",
     "design_summary", "evaluate_laminate_design", "group_counts", "ply_counts",
     "optimum_summary", "surface_values",
     "CT_SIGMA_MARGIN_REF", "native_trim", "optimal_trim_problem", "result_summary",

@@ -19,7 +19,7 @@ LABELS = {"reference": "reference", "global_criterion": "global criterion", "min
 
 def objective_histories(results: dict, path: Path) -> None:
     """f_z and f_x over their reference values, cycle by cycle, for each formulation."""
-    reference = results["reference"]["values"]
+    reference = results["reference"]["loads"]                 # N, as the recorded objectives
     with figure_file(path, (11, 4.2), ncols=2) as (_, axes):
         for method in METHODS:         # the global criterion: its own run, after the two pre-runs
             history = [entry for entry in results["methods"][method]["history"]
