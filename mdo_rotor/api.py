@@ -78,7 +78,8 @@ from .study.published import read_published
 from .study.multiobjective_runs import (FORMULATIONS, MultiobjectiveSetup, implied_targets, run_formulation,
                                        run_front)
 from .study.responses import add_selected_outputs, constraint_margins, recorded_cycles
-from .study.rotor_results import hub_load_amplitudes, mode_table, modes_of_kind
+from .study.rotor_results import (BLADE_LOAD_TABLES, blade_load_selections, hub_load_amplitudes, mode_table,
+                                  modes_of_kind)
 from .study.registry import Study, available_studies, find_study
 from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, optimum_summary, start_points,
                                      surface_values)
@@ -90,6 +91,7 @@ __all__ = [
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
     "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
+    "BLADE_LOAD_TABLES", "blade_load_selections",
     "add_selected_outputs", "constraint_margins", "recorded_cycles",
     "FORMULATIONS", "MultiobjectiveSetup", "implied_targets", "run_formulation", "run_front",
     "design_summary", "evaluate_laminate_design", "group_counts", "ply_counts",

@@ -9,6 +9,9 @@ import numpy as np
 from ..utils.checks import count
 
 HUB_LOAD_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")      # X aft, Y to the advancing side, Z up
+# One blade's load harmonic tables (harmonic x [Fx, Fy, Fz, Mx, My, Mz] in the blade frame: x
+# radial, y lead, z up; N and N m, without units): at its root and at the rotation axis
+BLADE_LOAD_TABLES = {"root": "root_loads_nrev", "axis": "axis_loads_nrev"}
 
 
 def mode_table(problem, mode_types) -> list:
@@ -40,3 +43,20 @@ def hub_load_amplitudes(problem, harmonic: int, force_reference: float = 1.0,
     amplitudes = loads[count(harmonic, "harmonic", 0, len(loads) - 1)]
     scales = (force_reference,) * 3 + (moment_reference,) * 3
     return {name: float(a / scale) for name, a, scale in zip(HUB_LOAD_NAMES, amplitudes, scales)}
+
+
+def blade_load_selections(loads: dict) -> dict:
+    """Selections for :func:`~mdo_rotor.api.add_selected_outputs` of one blade's load harmonics:
+    ``{name: (frame, component, harmonic)}`` with ``frame`` ``"root"`` (``root_loads_nrev``) or
+    ``"axis"`` (``axis_loads_nrev``, :class:`~mdo_rotor.api.BladeLoadsAtAxisComp`), ``component``
+    one of ``Fx, Fy, Fz`` (N) or ``Mx, My, Mz`` (N m) of the blade frame (x radial, y lead, z up),
+    ``harmonic`` the n of n/rev. Pass ``unitless_sources=BLADE_LOAD_TABLES.values()``."""
+    selections = {}
+    for name, (frame, component, harmonic) in loads.items():
+        if frame not in BLADE_LOAD_TABLES or component not in HUB_LOAD_NAMES:
+            raise ValueError(f"{name}: expected (frame in {tuple(BLADE_LOAD_TABLES)}, component in {HUB_LOAD_NAMES}, "
+                             f"harmonic), got {(frame, component, harmonic)!r}")
+        index = HUB_LOAD_NAMES.index(component)
+        selections[name] = (BLADE_LOAD_TABLES[frame], count(harmonic, f"{name} harmonic") * 6 + index,
+                            "N" if index < 3 else "N*m")
+    return selections

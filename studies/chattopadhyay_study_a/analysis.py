@@ -13,8 +13,8 @@ import numpy as np
 import openmdao.api as om
 from scipy.optimize import minimize
 
-from mdo_rotor.api import (BladeLoadsAtAxisComp, Constraint, GenericStiffnessBladeComp, Objective,
-                           TaperedChordComp, TrimmedRotorGroup, add_selected_outputs, load)
+from mdo_rotor.api import (BLADE_LOAD_TABLES, BladeLoadsAtAxisComp, Constraint, GenericStiffnessBladeComp, Objective,
+                           TaperedChordComp, TrimmedRotorGroup, add_selected_outputs, blade_load_selections, load)
 
 from .paper import PUBLISHED, TABLE_1, TABLE_2
 
@@ -31,10 +31,10 @@ WINDOW_MODES = {"f3": 1, "f4": 2, "f5": 5, "f6": 3}
 DISCRETISATIONS = {"full": {"num_azimuth": 24, "num_radial": 10, "num_elements": 12},
                    "quick": {"num_azimuth": 20, "num_radial": 6, "num_elements": 6}}
 PROPULSIVE_FORCE_COEFFICIENT = 0.004     # C_X/sigma of the trim (not given; f/A = 0.011 at mu = 0.3, digest 6)
-# Root loads of Table 1 (harmonic, component of [Fx radial, Fy lead, Fz up, Mx, My, Mz]), the
+# Root loads of Table 1 (frame, blade-frame component: x radial, y lead, z up; harmonic), the
 # forces at the blade root and the moments at the rotation axis (README: root loads)
-LOADS = {"f_z": ("root", 4, 2), "f_x": ("root", 3, 1), "f_r": ("root", 3, 0),
-         "m_x": ("axis", 3, 4), "m_c": ("axis", 3, 3), "m_z": ("axis", 4, 5)}
+LOADS = {"f_z": ("root", "Fz", 4), "f_x": ("root", "Fy", 3), "f_r": ("root", "Fx", 3),
+         "m_x": ("axis", "My", 3), "m_c": ("axis", "Mx", 3), "m_z": ("axis", "Mz", 4)}
 OBJECTIVES = ("f_z", "f_x")
 LOAD_UNITS = {"f_z": "N", "f_x": "N", "f_r": "N", "m_x": "N*m", "m_c": "N*m", "m_z": "N*m"}
 LOAD_CONSTRAINTS = ("f_r", "m_x", "m_c", "m_z")
@@ -83,12 +83,11 @@ def build_problem(quick: bool, nonstructural_mass, name: str = "chattopadhyay_a"
                         promotes=["*"])
     model.add_subsystem("axis", BladeLoadsAtAxisComp(max_harmonic=2 * rotor.num_blades,
                                                      offset=float(rotor.structural_root)), promotes=["*"])
-    selections = {name: (f"{frame}_loads_nrev", harmonic * 6 + component, LOAD_UNITS[name])
-                  for name, (frame, harmonic, component) in LOADS.items()}
+    selections = blade_load_selections(LOADS)
     selections["window_frequencies"] = ("frequencies_per_rev", list(WINDOW_MODES.values()), None)
     selections["segment_stress"] = ("centrifugal_stress", _segment_stress_elements(discretisation["num_elements"]),
                                     "Pa")
-    add_selected_outputs(model, selections, unitless_sources=("root_loads_nrev", "axis_loads_nrev"))
+    add_selected_outputs(model, selections, unitless_sources=BLADE_LOAD_TABLES.values())
     return problem
 
 

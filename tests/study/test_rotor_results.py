@@ -126,3 +126,15 @@ def test_mode_types_must_match_the_modes_and_the_harmonic_must_exist(results_pro
         hub_load_amplitudes(problem, -1)
     with pytest.raises(ValueError, match="^harmonic: expected an integer >= 0"):
         hub_load_amplitudes(problem, 99)
+
+
+def test_blade_load_selections_index_the_harmonic_tables():
+    """(frame, component, n): the entry n * 6 + component of the frame's table, N for forces, N m for moments."""
+    from mdo_rotor.api import blade_load_selections
+
+    selections = blade_load_selections({"f_z": ("root", "Fz", 4), "m_z": ("axis", "Mz", 4)})
+    assert selections == {"f_z": ("root_loads_nrev", 26, "N"), "m_z": ("axis_loads_nrev", 29, "N*m")}
+    with pytest.raises(ValueError, match="m: expected \\(frame in \\('root', 'axis'\\)"):
+        blade_load_selections({"m": ("hub", "Mz", 4)})
+    with pytest.raises(ValueError, match="m harmonic: expected an integer >= 0"):
+        blade_load_selections({"m": ("root", "Mz", -1)})
