@@ -67,8 +67,8 @@ from .utils.checks import choice, choices, count, fraction, named_values, positi
 from .study.baseline import BaselineAnalysis
 from .study.coded_doe import coded_surfaces, fit_coded_surfaces, optimize_on_fit, run_coded_doe
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
-from .study.comparison import (Comparison, comparison_table, markdown_table, nondecreasing, number, paired_cells,
-                               printed_agreement, trend_agreement)
+from .study.comparison import (Comparison, comparison_table, markdown_table, methods_beside_published, nondecreasing,
+                               number, paired_cells, printed_agreement, trend_agreement)
 from .study.report import Figure, Section, Table, render_markdown
 from .study.figures import convergence_plot, figure_file, grouped_bars, surface_slice, write_n2
 from .study.design_space import CodedDesignSpace, percent_change
@@ -90,6 +90,7 @@ __all__ = [
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
+    "methods_beside_published",
     "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
     "BLADE_LOAD_TABLES", "blade_load_selections",
     "add_selected_outputs", "constraint_margins", "recorded_cycles",

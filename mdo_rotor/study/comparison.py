@@ -70,6 +70,25 @@ def paired_cells(ours: dict, paper: dict, keys, template: str = "{:+.2f}") -> li
     return [cell(values, key) for key in keys for values in (ours, paper)]
 
 
+def methods_beside_published(rows: dict, methods: dict, ours, published: dict, first=None, *,
+                             row_title: str = "quantity", source: str = "paper") -> tuple:
+    """A table of several methods, each ours beside the source's: ``rows`` are ``{key: (label,
+    digits)}``, ``methods`` ``{method: label}``; ``ours(method, key)`` gives our value and
+    ``published[key][method]`` the source's (missing: ``-``). ``first`` is an optional
+    ``(title, cell(key, digits))`` column after the label (the bounds, the reference);
+    ``row_title`` heads the labels and ``source`` names the source's columns. Returns
+    ``(columns, rows)`` for a :class:`~mdo_rotor.study.report.Table`."""
+    columns = [row_title] + ([first[0]] if first else []) + [
+        f"{label}, {who}" for label in methods.values() for who in ("ours", source)]
+    table = []
+    for key, (label, digits) in rows.items():
+        cells = [label] + ([first[1](key, digits)] if first else [])
+        for method in methods:
+            cells += [number(ours(method, key), digits), number(published.get(key, {}).get(method), digits)]
+        table.append(cells)
+    return columns, table
+
+
 def nondecreasing(values) -> bool:
     """Whether ``values`` never fall from one entry to the next (a trend that rises, or holds)."""
     return all(later >= earlier for earlier, later in zip(values, values[1:]))

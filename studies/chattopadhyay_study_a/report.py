@@ -3,7 +3,7 @@ beside ours (ours, report, difference, reason), from the study's results (``run.
 
 from __future__ import annotations
 
-from mdo_rotor.api import Comparison, Section, Table, render_markdown
+from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown
 from mdo_rotor.api import number as _f
 
 from . import analysis
@@ -84,22 +84,20 @@ def _bounds(entry: dict, row: str, digits: int, reference: dict) -> str:
 
 
 def constraints_table(results: dict) -> Section:
-    columns = ["quantity", "bounds"] + [f"{LABELS[m]}, {who}" for m in METHODS for who in ("ours", "report")]
     reference = results["reference"]["values"]
-    rows = [[label, _bounds(TABLE_1[row], row, digits, reference)]
-            + [cell for method in METHODS for cell in (_f(_table_1_value(results["methods"][method]["values"], row),
-                                                          digits), _f(TABLE_1[row].get(method), digits))]
-            for row, (label, digits) in TABLE_1_ROWS.items()]
+    columns, rows = methods_beside_published(
+        TABLE_1_ROWS, {m: LABELS[m] for m in METHODS},
+        lambda method, row: _table_1_value(results["methods"][method]["values"], row), TABLE_1,
+        ("bounds", lambda row, digits: _bounds(TABLE_1[row], row, digits, reference)), source="report")
     return Section("Constraints at the optima (Table 1)", Table(columns, rows),
                    "The load rows differ in magnitude from the report's; their bounds are ours (README).")
 
 
 def design_table(results: dict) -> Section:
-    columns = ["variable", "reference"] + [f"{LABELS[m]}, {who}" for m in METHODS for who in ("ours", "report")]
-    rows = [[label, _f(TABLE_2[name]["reference"], digits)]
-            + [cell for method in METHODS for cell in (_f(results["methods"][method]["design"][name], digits),
-                                                        _f(TABLE_2[name][method], digits))]
-            for name, (label, digits) in TABLE_2_ROWS.items()]
+    columns, rows = methods_beside_published(
+        TABLE_2_ROWS, {m: LABELS[m] for m in METHODS}, lambda method, name: results["methods"][method]["design"][name],
+        TABLE_2, ("reference", lambda name, digits: _f(TABLE_2[name]["reference"], digits)), row_title="variable",
+        source="report")
     return Section("Design variables at the optima (Table 2)", Table(columns, rows), _sentence(REASONS["bounds"]))
 
 

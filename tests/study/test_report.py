@@ -83,3 +83,15 @@ def test_with_overrides():
     assert with_overrides({"a": 1}, None, "search") == {"a": 1}
     with pytest.raises(ValueError, match=r"^search: unknown settings \['c'\]; the settings are \['a'\]"):
         with_overrides({"a": 1}, {"c": 0}, "search")
+
+
+def test_methods_beside_published():
+    from mdo_rotor.api import methods_beside_published
+
+    ours = {("a", "x"): 1.234, ("b", "x"): 2.0, ("a", "y"): 0.5, ("b", "y"): None}
+    columns, rows = methods_beside_published({"x": ("x (m)", 2), "y": ("y", 1)}, {"a": "A", "b": "B"},
+                                             lambda method, key: ours[method, key],
+                                             {"x": {"a": 1.2, "b": 2.1}, "y": {"a": 0.4}},
+                                             ("bound", lambda key, digits: f"<= {3:.{digits}f}"), source="report")
+    assert columns == ["quantity", "bound", "A, ours", "A, report", "B, ours", "B, report"]
+    assert rows == [["x (m)", "<= 3.00", "1.23", "1.20", "2.00", "2.10"], ["y", "<= 3.0", "0.5", "0.4", "-", "-"]]
