@@ -223,19 +223,20 @@ def constraints(reference_loads: dict) -> list:
     the four load limits at Table 1's ratio of bound to reference times our reference value (our
     loads differ from the report's in magnitude: README), the four frequency windows (per rev),
     the thrust (N), weight (kg), autorotational inertia (kg m^2) and the six segment stresses (Pa),
-    each normalized by its bound."""
-    loads = [Constraint(name, upper=reference_loads[name] * TABLE_1[name]["upper"] / TABLE_1[name]["reference"],
-                        units=LOAD_UNITS[name]) for name in LOAD_CONSTRAINTS]
+    each normalized by its bound; the driver sees each over its bound too (``ref``), so that its
+    feasibility tolerance is relative for all."""
+    def bounded(name, side, bound, units, size=1):
+        return Constraint(name, **{side: bound}, ref=abs(bound), units=units, size=size)
+
     windows = [TABLE_1[f] for f in WINDOW_MODES]
-    return loads + [
+    return [bounded(name, "upper", reference_loads[name] * TABLE_1[name]["upper"] / TABLE_1[name]["reference"],
+                    LOAD_UNITS[name]) for name in LOAD_CONSTRAINTS] + [
         Constraint("window_frequencies", lower=np.array([w["lower"] for w in windows]),
                    upper=np.array([w["upper"] for w in windows]), size=len(windows)),
-        Constraint("thrust", lower=TABLE_1["thrust"]["lower"] * LBF, units="N"),
-        Constraint("blade_mass", upper=TABLE_1["weight"]["upper"] * LBM, units="kg"),
-        Constraint("blade_inertia_about_root", lower=TABLE_1["autorotational_inertia"]["lower"] * LBM_FT2,
-                   units="kg*m**2"),
-        Constraint("segment_stress", upper=PUBLISHED["allowable_stress_lb_per_ft2"] * LBF / FT**2,
-                   size=NUM_SEGMENTS, units="Pa")]
+        bounded("thrust", "lower", TABLE_1["thrust"]["lower"] * LBF, "N"),
+        bounded("blade_mass", "upper", TABLE_1["weight"]["upper"] * LBM, "kg"),
+        bounded("blade_inertia_about_root", "lower", TABLE_1["autorotational_inertia"]["lower"] * LBM_FT2, "kg*m**2"),
+        bounded("segment_stress", "upper", PUBLISHED["allowable_stress_lb_per_ft2"] * LBF / FT**2, "Pa", NUM_SEGMENTS)]
 
 
 def objectives() -> list:

@@ -132,16 +132,19 @@ def constraints(reference_loads: dict, reference_power_coefficient: float) -> li
     """Table 3's constraints: the four load limits and C_p at Table 3's ratio of bound to reference
     (all 1) times our reference values (our loads and power differ from the report's: README), the
     thrust (N), weight (kg), autorotational inertia (kg m^2) and x_e >= 0 in every segment
-    (normalized by the reference 0.0137)."""
-    loads = [Constraint(name, upper=reference_loads[name] * TABLE_3[name]["upper"] / TABLE_3[name]["reference"],
-                        units="N" if name.startswith("f") else "N*m") for name in LOAD_CONSTRAINTS]
+    (normalized by the reference 0.0137); each normalized, and seen by the driver, over its
+    bound."""
+    def bounded(name, side, bound, units=None):
+        return Constraint(name, **{side: bound}, ref=abs(bound), units=units)
+
     power = TABLE_3["power_coefficient"]
-    return loads + [
-        Constraint("CP", upper=reference_power_coefficient * power["upper"] / power["reference"]),
-        Constraint("thrust", lower=TABLE_3["thrust"]["lower"] * LBF, units="N"),
-        Constraint("blade_mass", upper=TABLE_3["weight"]["upper"] * LBM, units="kg"),
-        Constraint("blade_inertia_about_root", lower=TABLE_3["autorotational_inertia"]["lower"] * LBM * FT**2,
-                   units="kg*m**2"),
+    return [bounded(name, "upper", reference_loads[name] * TABLE_3[name]["upper"] / TABLE_3[name]["reference"],
+                    "N" if name.startswith("f") else "N*m") for name in LOAD_CONSTRAINTS] + [
+        bounded("CP", "upper", reference_power_coefficient * power["upper"] / power["reference"]),
+        bounded("thrust", "lower", TABLE_3["thrust"]["lower"] * LBF, "N"),
+        bounded("blade_mass", "upper", TABLE_3["weight"]["upper"] * LBM, "kg"),
+        bounded("blade_inertia_about_root", "lower", TABLE_3["autorotational_inertia"]["lower"] * LBM * FT**2,
+                "kg*m**2"),
         Constraint("x_e", lower=0.0, ref=X_E_REFERENCE, size=NUM_SEGMENTS)]
 
 

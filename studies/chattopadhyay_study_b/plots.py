@@ -1,0 +1,57 @@
+"""Figures of study B from its results: the objective histories per cycle (the report's Figs.
+18-19), and the chord, twist and nonstructural weights of the reference and the optima (Figs. 12,
+15, 16)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from mdo_rotor.api import figure_file
+
+from . import analysis
+from .paper import METHODS
+from .report import LABELS
+
+TITLES = {"f_z": "4/rev vertical root shear", "m_z": "4/rev lag moment at the axis"}
+
+
+def objective_histories(results: dict, path: Path) -> None:
+    reference = results["reference"]["loads"]
+    with figure_file(path, (11, 4.2), ncols=2) as (_, axes):
+        for method in METHODS:
+            for axis, name in zip(axes, analysis.OBJECTIVES):
+                axis.plot([entry[name] / reference[name] for entry in results["methods"][method]["history"]], "o-",
+                          markersize=3, label=LABELS[method])
+        for axis, name in zip(axes, analysis.OBJECTIVES):
+            axis.axhline(1.0, color="grey", linewidth=0.8)
+            axis.set(xlabel="cycle", ylabel=f"{name} / reference", title=TITLES[name])
+            axis.legend(fontsize=8)
+
+
+def planform_and_masses(results: dict, path: Path) -> None:
+    """Eq. 20's chord, Eq. 21's twist and the two nonstructural weights per segment."""
+    x = np.linspace(0.0, 1.0, 201)
+    segments = np.linspace(0.1099, 1.0, analysis.NUM_SEGMENTS + 1)
+    designs = {"reference": results["reference"]["design"], **{m: results["methods"][m]["design"] for m in METHODS}}
+    with figure_file(path, (11, 7.5), ncols=2, nrows=2) as (_, axes):
+        for label, design in designs.items():
+            name = LABELS.get(label, label)
+            tip = (1 - x ** (1 / design["alpha"])) ** design["p"]                     # Eq. 20's tip shape
+            chord = design["c_r"] * (x * (design["inverse_taper"] - 1) + 1) * tip
+            axes[0].plot(x, chord, label=name)
+            axes[1].plot(x, design["theta_r"] * (1 + x ** design["delta"] * (design["tau"] - 1)), label=name)
+            axes[2].stairs(design["w_t_lb_per_ft"], segments, label=name)
+            axes[3].stairs(design["w_c_lb_per_ft"], segments, label=name)
+        for axis, ylabel in zip(axes, ("chord (ft)", "twist (deg)", "leading-edge weight w_t (lb/ft)",
+                                       "cell weight w_c (lb/ft)")):
+            axis.set(xlabel="r/R", ylabel=ylabel)
+            axis.legend(fontsize=7)
+
+
+def make_plots(results: dict, out: Path) -> list:
+    files = {"objective_histories.png": objective_histories, "planform_and_masses.png": planform_and_masses}
+    for name, draw in files.items():
+        draw(results, Path(out) / name)
+    return list(files)
