@@ -1,6 +1,6 @@
 """What a study's figures share: a figure file, grouped bars (ours beside the paper's), optimizer
-or genetic-algorithm convergence histories, a response surface over two coded variables (for
-contour plots) and the N2 diagram of an analysis model.
+or genetic-algorithm convergence histories, design-variable histories, a response surface over
+two coded variables (for contour plots) and the N2 diagram of an analysis model.
 
 Figures are drawn on :class:`matplotlib.figure.Figure` objects, without pyplot, so a study sets
 no backend and leaves no open figures."""
@@ -50,6 +50,23 @@ def convergence_plot(path, histories: dict, xlabel: str, ylabel: str, title: str
                 axis.semilogy(mean, ":", color=line.get_color(), label=f"{label}, population mean")
         axis.set(xlabel=xlabel, ylabel=ylabel, title=title)
         axis.legend(fontsize=8)
+
+
+def design_histories(path, runs: dict, reference: dict, labels: dict | None = None) -> None:
+    """The design variables cycle by cycle, over their ``reference`` values (a vector variable by
+    the mean of its entries' ratios): one panel per entry of ``runs`` (``{title: [design, ...]}``,
+    each design ``{name: values}`` as :func:`~mdo_rotor.api.recorded_cycles` gives them), one line
+    per variable (``labels`` names them), written to ``path``."""
+    labels = labels or {}
+    with figure_file(path, (5.5 * len(runs), 4.2), ncols=len(runs)) as (_, axes):
+        for axis, (title, designs) in zip(np.atleast_1d(axes), runs.items()):
+            for name, value in reference.items():
+                base = np.where(np.asarray(value, dtype=float) == 0.0, 1.0, np.abs(np.asarray(value, dtype=float)))
+                ratios = [float(np.mean(np.asarray(design[name], dtype=float) / base)) for design in designs]
+                axis.plot(ratios, label=labels.get(name, name))
+            axis.axhline(1.0, color="grey", linewidth=0.8)
+            axis.set(xlabel="cycle", ylabel="design variable / reference (vectors: mean)", title=title)
+            axis.legend(fontsize=7)
 
 
 def surface_slice(surface, centre, i: int, j: int, bound: float, num: int = 61):

@@ -129,7 +129,7 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
     ``objectives``, ``objective_change_percent``, ``constraints`` and
     ``max_constraint_violation`` (:func:`~mdo_rotor.api.constraint_margins`), ``design``,
     ``values`` (``describe``), ``cycles`` and ``history`` (every recorded cycle, each with its
-    objectives), ``analyses`` (exact analyses recorded), ``seconds`` and, for the global
+    objectives and design), ``analyses`` (exact analyses recorded), ``seconds`` and, for the global
     criterion, ``ideal`` (the single-objective optima) and ``ideal_success``."""
     method = choice(method, FORMULATIONS, "method", "formulation")
     path = Path(recorder_path)
@@ -158,7 +158,7 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
                "constraints": table, "max_constraint_violation": worst, "design": _design(problem),
                "values": setup.describe(problem) if setup.describe else None}
     problem.cleanup()
-    history, analyses = recorded_cycles(path, {o.name: o.units for o in setup.objectives})
+    history, analyses = recorded_cycles(path, {o.name: o.units for o in setup.objectives}, design=True)
     return json_ready({**summary, "cycles": len(history), "analyses": analyses, "history": history,
                        "seconds": seconds, **extra})
 

@@ -49,12 +49,13 @@ def constraint_margins(problem, constraints) -> tuple[list, float]:
     return rows, worst
 
 
-def recorded_cycles(recorder_path, outputs: dict) -> tuple[list, int]:
+def recorded_cycles(recorder_path, outputs: dict, design: bool = False) -> tuple[list, int]:
     """The cycle points an :class:`~mdo_rotor.api.SAODriver` recorded (its ``cycle k:`` cases) in
     order, each with its run (the case-name prefix a multi-run formulation gives, such as the
-    global criterion's ``"f_z alone"``; ``"optimization"`` without one), its message and the
-    ``outputs`` (``{name: units}``, each entry's first value); and the number of exact analyses
-    recorded (every other driver case)."""
+    global criterion's ``"f_z alone"``; ``"optimization"`` without one), its message, the
+    ``outputs`` (``{name: units}``, each entry's first value) and, with ``design``, the design
+    variables (``{name: list}``, model units); and the number of exact analyses recorded (every
+    other driver case)."""
     reader = om.CaseReader(str(Path(recorder_path)))
     history, analyses = [], 0
     for case in reader.get_cases("driver", recurse=False):
@@ -65,4 +66,7 @@ def recorded_cycles(recorder_path, outputs: dict) -> tuple[list, int]:
                         "message": case.msg,
                         **{name: float(np.ravel(case.get_val(name, units=units))[0])
                            for name, units in outputs.items()}})
+        if design:
+            history[-1]["design"] = {name: np.ravel(value).tolist()
+                                     for name, value in case.get_design_vars(scaled=False).items()}
     return history, analyses

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import figure_file, load
+from mdo_rotor.api import design_histories, figure_file, load
 
 from . import analysis
 from .paper import METHODS
@@ -77,10 +77,22 @@ def pareto_front(results: dict, path: Path) -> None:
         axis.legend(fontsize=8)
 
 
+def design_variable_histories(results: dict, path: Path) -> None:
+    """Each design variable over the reference cycle by cycle, per formulation (the global
+    criterion: its own run)."""
+    runs = {LABELS[method]: [entry["design"] for entry in results["methods"][method]["history"]
+                             if method != "global_criterion" or entry["run"] == "global criterion"]
+            for method in METHODS}
+    reference = results["methods"]["ks"]["history"][0]["design"]            # every run starts there
+    design_histories(path, runs, reference, {"chord_root": "c_r", "chord_taper_ratio": "inverse taper",
+                                             "EI_lag_root": "EI_xxr", "EI_flap_root": "EI_zzr", "GJ_root": "GJ_r",
+                                             "gyration_radius_root": "k_r", "nonstructural_mass": "w (mean)"})
+
+
 def make_plots(results: dict, out: Path) -> list:
     """The figures into ``out``; returns their file names."""
-    files = {"objective_histories.png": objective_histories, "spanwise_properties.png": spanwise_properties,
-             "pareto_front.png": pareto_front}
+    files = {"objective_histories.png": objective_histories, "design_histories.png": design_variable_histories,
+             "spanwise_properties.png": spanwise_properties, "pareto_front.png": pareto_front}
     for name, draw in files.items():
         draw(results, Path(out) / name)
     return list(files)

@@ -150,7 +150,7 @@ def constraints(reference_loads: dict, reference_power_coefficient: float) -> li
 
 def report_values(problem: om.Problem) -> dict:
     """The objectives and Table 3's constraints at the model's current point in the report's units
-    (lb, lb-ft, lb-ft^2), with C_p, C_T/sigma, the solidity and the trim."""
+    (lb, lb-ft, lb-ft^2), with C_p, C_T/sigma, the element stiffnesses (lb ft^2) and the trim."""
     values = {name: float(problem.get_val(name, units="lbf" if name.startswith("f") else "lbf*ft")[0])
               for name in LOADS}
     values.update({"thrust_lb": float(problem.get_val("thrust", units="lbf")[0]),
@@ -159,6 +159,7 @@ def report_values(problem: om.Problem) -> dict:
                                                                           units="lbm*ft**2")[0]),
                    "power_coefficient": float(problem.get_val("CP")[0]),
                    "CT_sigma": float(problem.get_val("CT_sigma")[0]), "x_e": problem.get_val("x_e").tolist(),
+                   **{name: problem.get_val(name, units="lbf*ft**2").tolist() for name in ("EI_flap", "EI_lag", "GJ")},
                    "controls_deg": {name: float(np.degrees(problem.get_val(name)[0]))
                                     for name in ("collective", "cyclic_cos", "cyclic_sin", "shaft_angle")}})
     return values

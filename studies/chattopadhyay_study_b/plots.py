@@ -1,6 +1,6 @@
-"""Figures of study B from its results: the objective histories per cycle (the report's Figs.
-18-19), and the chord, twist and nonstructural weights of the reference and the optima (Figs. 12,
-15, 16)."""
+"""Figures of study B from its results: the objective and design histories per cycle (the
+report's Figs. 18-20), the chord, twist and nonstructural weights (Figs. 12, 15, 16), and the
+stiffnesses and x_e (Figs. 14, 17) of the reference and the optima."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import figure_file
+from mdo_rotor.api import design_histories, figure_file
 
 from . import analysis
 from .paper import METHODS
@@ -50,8 +50,29 @@ def planform_and_masses(results: dict, path: Path) -> None:
             axis.legend(fontsize=7)
 
 
+def design_variable_histories(results: dict, path: Path) -> None:
+    runs = {LABELS[method]: [entry["design"] for entry in results["methods"][method]["history"]] for method in METHODS}
+    design_histories(path, runs, results["methods"]["ks"]["history"][0]["design"],
+                     {"member_thickness_root": "walls (mean)", "nonstructural_mass": "w_t, w_c (mean)"})
+
+
+def stiffness_and_offsets(results: dict, path: Path) -> None:
+    """The element stiffnesses of the box (Fig. 14) and x_e per segment (Fig. 17)."""
+    designs = {"reference": results["reference"]["values"], **{m: results["methods"][m]["values"] for m in METHODS}}
+    with figure_file(path, (11, 7.5), ncols=2, nrows=2) as (_, axes):
+        for label, values in designs.items():
+            stations = np.linspace(0.1099, 1.0, len(values["EI_flap"]) + 1)
+            for axis, name in zip(axes, ("EI_flap", "EI_lag", "GJ")):
+                axis.stairs(values[name], stations, label=LABELS.get(label, label))
+            axes[3].plot(np.arange(1, analysis.NUM_SEGMENTS + 1), values["x_e"], "o-", label=LABELS.get(label, label))
+        for axis, ylabel in zip(axes, ("EI flap (lb ft^2)", "EI lag (lb ft^2)", "GJ (lb ft^2)", "x_e")):
+            axis.set(xlabel="r/R" if ylabel != "x_e" else "segment", ylabel=ylabel)
+            axis.legend(fontsize=7)
+
+
 def make_plots(results: dict, out: Path) -> list:
-    files = {"objective_histories.png": objective_histories, "planform_and_masses.png": planform_and_masses}
+    files = {"objective_histories.png": objective_histories, "design_histories.png": design_variable_histories,
+             "planform_and_masses.png": planform_and_masses, "stiffness_and_offsets.png": stiffness_and_offsets}
     for name, draw in files.items():
         draw(results, Path(out) / name)
     return list(files)

@@ -122,7 +122,8 @@ def study(tmp_path_factory):
 def test_quick_study_writes_its_outputs(study):
     out, results = study
     assert results["status"] == "complete"
-    for name in ("report.md", "n2.html", "objective_histories.png", "spanwise_properties.png", "pareto_front.png",
+    for name in ("report.md", "n2.html", "objective_histories.png", "design_histories.png", "spanwise_properties.png",
+                 "pareto_front.png",
                  "global_criterion_cases.sql", "min_sum_beta_cases.sql", "ks_cases.sql", "pareto_front_cases.sql"):
         assert (out / name).stat().st_size > 0, name
     report = (out / "report.md").read_text()

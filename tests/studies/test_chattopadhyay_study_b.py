@@ -107,7 +107,8 @@ def study(tmp_path_factory):
 def test_quick_study_writes_its_outputs(study):
     out, results = study
     assert results["status"] == "complete"
-    for name in ("report.md", "n2.html", "objective_histories.png", "planform_and_masses.png",
+    for name in ("report.md", "n2.html", "objective_histories.png", "design_histories.png", "planform_and_masses.png",
+                 "stiffness_and_offsets.png",
                  "min_sum_beta_cases.sql", "ks_cases.sql"):
         assert (out / name).stat().st_size > 0, name
     report = (out / "report.md").read_text()

@@ -60,8 +60,10 @@ def test_recorded_cycles_of_an_sao_run(tmp_path):
     problem.setup()
     problem.run_driver()
     problem.cleanup()
-    history, analyses = recorded_cycles(tmp_path / "cases.sql", {"f": None})
+    history, analyses = recorded_cycles(tmp_path / "cases.sql", {"f": None}, design=True)
     assert len(history) == len(problem.driver.history) and analyses >= len(history)
     assert [entry["f"] for entry in history] == pytest.approx([entry["objective"] for entry in problem.driver.history])
     assert history[0]["run"] == "optimization" and history[0]["message"].startswith("cycle 0")
     assert history[-1]["f"] == pytest.approx(1.0, abs=1e-6)
+    assert history[-1]["design"]["x"] == pytest.approx([2.0], abs=1e-3)          # f = 1 + (x - 2)^2 to 1e-6
+    assert history[-1]["design"]["y"] == pytest.approx([0.0], abs=1e-12)        # on its bound
