@@ -70,8 +70,8 @@ from .study.cases import failure_message, read_recorded_cases, run_analysis, run
 from .study.comparison import (Comparison, comparison_table, markdown_table, methods_beside_published, nondecreasing,
                                number, paired_cells, printed_agreement, trend_agreement)
 from .study.report import Figure, Section, Table, render_markdown
-from .study.figures import (convergence_plot, design_histories, figure_file, grouped_bars, surface_slice,
-                            write_n2)
+from .study.figures import (convergence_plot, design_histories, figure_file, grouped_bars, objective_histories,
+                            surface_slice, write_n2)
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
 from .study.printed_optimum import reoptimize_printed_surfaces
@@ -88,6 +88,7 @@ from .study.surrogate_search import (SurrogateSearch, optimize_on_surrogates, op
 __all__ = [
     "BaselineAnalysis", "BladeLoadsAtAxisComp",
     "surface_slice", "write_n2", "convergence_plot", "design_histories", "figure_file", "grouped_bars",
+    "objective_histories",
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",

@@ -56,3 +56,12 @@ def test_study_run_refuses_a_file_or_an_unwritable_folder_before_any_work(demo_s
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and "--out" in err and str(afile) in err
     assert not (folder / "started").exists()
+
+
+def test_complete_writes_the_report_before_the_results(tmp_path):
+    from mdo_rotor.api import study_output
+
+    with study_output(tmp_path / "out") as output:
+        output.complete({"x": 1}, report="# A report\n")
+    assert (tmp_path / "out" / "report.md").read_text() == "# A report\n"
+    assert json.loads((tmp_path / "out" / "results.json").read_text())["status"] == "complete"

@@ -1,5 +1,5 @@
 """What a study's figures share: a figure file, grouped bars (ours beside the paper's), optimizer
-or genetic-algorithm convergence histories, design-variable histories, a response surface over
+or genetic-algorithm convergence histories, objective and design-variable histories, a response surface over
 two coded variables (for contour plots) and the N2 diagram of an analysis model.
 
 Figures are drawn on :class:`matplotlib.figure.Figure` objects, without pyplot, so a study sets
@@ -50,6 +50,20 @@ def convergence_plot(path, histories: dict, xlabel: str, ylabel: str, title: str
                 axis.semilogy(mean, ":", color=line.get_color(), label=f"{label}, population mean")
         axis.set(xlabel=xlabel, ylabel=ylabel, title=title)
         axis.legend(fontsize=8)
+
+
+def objective_histories(path, runs: dict, reference: dict, titles: dict) -> None:
+    """Objectives cycle by cycle over their ``reference`` values: one panel per objective of
+    ``titles`` (``{name: title}``), one line per entry of ``runs`` (``{label: [cycle, ...]}``,
+    each cycle a mapping with the objectives' values, as :func:`~mdo_rotor.api.recorded_cycles`
+    gives them), written to ``path``."""
+    with figure_file(path, (5.5 * len(titles), 4.2), ncols=len(titles)) as (_, axes):
+        for axis, (name, title) in zip(np.atleast_1d(axes), titles.items()):
+            for label, cycles in runs.items():
+                axis.plot([cycle[name] / reference[name] for cycle in cycles], "o-", markersize=3, label=label)
+            axis.axhline(1.0, color="grey", linewidth=0.8)
+            axis.set(xlabel="cycle", ylabel=f"{name} / reference", title=title)
+            axis.legend(fontsize=8)
 
 
 def design_histories(path, runs: dict, reference: dict, labels: dict | None = None) -> None:

@@ -95,8 +95,11 @@ class StudyOutput:
     def results_path(self) -> Path:
         return self.folder / RESULTS_FILE
 
-    def complete(self, results: dict) -> None:
-        """Write ``results`` with ``status: complete`` and the run's wall time (s)."""
+    def complete(self, results: dict, report: str | None = None) -> None:
+        """Write ``report`` (Markdown, when given) to ``report.md``, then ``results`` with
+        ``status: complete`` and the run's wall time (s)."""
+        if report is not None:
+            (self.folder / "report.md").write_text(report)
         write_json_atomically(self.results_path, {"status": "complete", **results,
                                                   "wall_seconds": time.perf_counter() - self.started})
         self.completed = True

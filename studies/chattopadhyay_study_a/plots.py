@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import design_histories, figure_file, load
+from mdo_rotor.api import design_histories, figure_file, load, objective_histories
 
 from . import analysis
 from .paper import METHODS
@@ -17,22 +17,17 @@ LABELS = {"reference": "reference", "global_criterion": "global criterion", "min
           "ks": "K-S"}
 
 
-def objective_histories(results: dict, path: Path) -> None:
+def _own_runs(results: dict) -> dict:
+    """Each formulation's recorded cycles (the global criterion: its own run, after the pre-runs)."""
+    return {LABELS[method]: [entry for entry in results["methods"][method]["history"]
+                             if method != "global_criterion" or entry["run"] == "global criterion"]
+            for method in METHODS}
+
+
+def f_histories(results: dict, path: Path) -> None:
     """f_z and f_x over their reference values, cycle by cycle, for each formulation."""
-    reference = results["reference"]["loads"]                 # N, as the recorded objectives
-    with figure_file(path, (11, 4.2), ncols=2) as (_, axes):
-        for method in METHODS:         # the global criterion: its own run, after the two pre-runs
-            history = [entry for entry in results["methods"][method]["history"]
-                       if method != "global_criterion" or entry["run"] == "global criterion"]
-            for axis, name in zip(axes, analysis.OBJECTIVES):
-                axis.plot([entry[name] / reference[name] for entry in history], "o-", markersize=3,
-                          label=LABELS[method])
-        titles = ("4/rev vertical root shear", "3/rev in-plane root shear")
-        for axis, name, title in zip(axes, analysis.OBJECTIVES, titles):
-            axis.axhline(1.0, color="grey", linewidth=0.8)
-            axis.set(xlabel="cycle", ylabel=f"{name} / reference",
-                     title=title)
-            axis.legend(fontsize=8)
+    objective_histories(path, _own_runs(results), results["reference"]["loads"],
+                        {"f_z": "4/rev vertical root shear", "f_x": "3/rev in-plane root shear"})
 
 
 def spanwise_properties(results: dict, path: Path) -> None:
@@ -78,11 +73,8 @@ def pareto_front(results: dict, path: Path) -> None:
 
 
 def design_variable_histories(results: dict, path: Path) -> None:
-    """Each design variable over the reference cycle by cycle, per formulation (the global
-    criterion: its own run)."""
-    runs = {LABELS[method]: [entry["design"] for entry in results["methods"][method]["history"]
-                             if method != "global_criterion" or entry["run"] == "global criterion"]
-            for method in METHODS}
+    """Each design variable over the reference, cycle by cycle, for each formulation."""
+    runs = {label: [entry["design"] for entry in cycles] for label, cycles in _own_runs(results).items()}
     reference = results["methods"]["ks"]["history"][0]["design"]            # every run starts there
     design_histories(path, runs, reference, {"chord_root": "c_r", "chord_taper_ratio": "inverse taper",
                                              "EI_lag_root": "EI_xxr", "EI_flap_root": "EI_zzr", "GJ_root": "GJ_r",
@@ -91,7 +83,7 @@ def design_variable_histories(results: dict, path: Path) -> None:
 
 def make_plots(results: dict, out: Path) -> list:
     """The figures into ``out``; returns their file names."""
-    files = {"objective_histories.png": objective_histories, "design_histories.png": design_variable_histories,
+    files = {"objective_histories.png": f_histories, "design_histories.png": design_variable_histories,
              "spanwise_properties.png": spanwise_properties, "pareto_front.png": pareto_front}
     for name, draw in files.items():
         draw(results, Path(out) / name)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import design_histories, figure_file
+from mdo_rotor.api import design_histories, figure_file, objective_histories
 
 from . import analysis
 from .paper import METHODS
@@ -17,17 +17,9 @@ from .report import LABELS
 TITLES = {"f_z": "4/rev vertical root shear", "m_z": "4/rev lag moment at the axis"}
 
 
-def objective_histories(results: dict, path: Path) -> None:
-    reference = results["reference"]["loads"]
-    with figure_file(path, (11, 4.2), ncols=2) as (_, axes):
-        for method in METHODS:
-            for axis, name in zip(axes, analysis.OBJECTIVES):
-                axis.plot([entry[name] / reference[name] for entry in results["methods"][method]["history"]], "o-",
-                          markersize=3, label=LABELS[method])
-        for axis, name in zip(axes, analysis.OBJECTIVES):
-            axis.axhline(1.0, color="grey", linewidth=0.8)
-            axis.set(xlabel="cycle", ylabel=f"{name} / reference", title=TITLES[name])
-            axis.legend(fontsize=8)
+def f_z_m_z_histories(results: dict, path: Path) -> None:
+    objective_histories(path, {LABELS[m]: results["methods"][m]["history"] for m in METHODS},
+                        results["reference"]["loads"], TITLES)
 
 
 def planform_and_masses(results: dict, path: Path) -> None:
@@ -71,7 +63,7 @@ def stiffness_and_offsets(results: dict, path: Path) -> None:
 
 
 def make_plots(results: dict, out: Path) -> list:
-    files = {"objective_histories.png": objective_histories, "design_histories.png": design_variable_histories,
+    files = {"objective_histories.png": f_z_m_z_histories, "design_histories.png": design_variable_histories,
              "planform_and_masses.png": planform_and_masses, "stiffness_and_offsets.png": stiffness_and_offsets}
     for name, draw in files.items():
         draw(results, Path(out) / name)

@@ -35,8 +35,7 @@ def main(argv=None) -> dict:
         seconds.total()
         results["seconds"] = seconds
         text = report.markdown(json_ready(results))
-        (out / "report.md").write_text(text)
-        output.complete(results)
+        output.complete(results, report=text)
     print(text)
     return results
 

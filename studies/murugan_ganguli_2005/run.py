@@ -94,8 +94,7 @@ def main(argv=None) -> dict:
         results = {"quick": args.quick, **summary(upper, lower), "upper_level": upper, "formulation_check": check,
                    "lower_level": lower, "figures": figures, "seconds": seconds}
         text = report.markdown(results)
-        (out / "report.md").write_text(text)
-        output.complete(results)
+        output.complete(results, report=text)
     print(text)
     return results
 
