@@ -58,7 +58,7 @@ def test_study_run_refuses_a_file_or_an_unwritable_folder_before_any_work(demo_s
     assert not (folder / "started").exists()
 
 
-def test_complete_writes_the_report_before_the_results(tmp_path):
+def test_complete_writes_the_report_beside_the_results(tmp_path):
     from mdo_rotor.api import study_output
 
     with study_output(tmp_path / "out") as output:

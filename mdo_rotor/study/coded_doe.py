@@ -13,7 +13,7 @@ import numpy as np
 from ..components.surrogates.recorded_cases import fit_recorded_cases
 from ..components.surrogates.response_surface import QuadraticResponseSurface
 from ..optimization.doe import CaseStatusDOEDriver
-from ..utils.checks import is_number
+from ..utils.checks import choice, is_number
 from .cases import read_recorded_cases, run_recorded_doe, surface_summary
 from .design_space import CodedDesignSpace
 from .surrogate_search import optimize_on_surrogates, optimum_summary
@@ -75,8 +75,8 @@ def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maxim
                     growth: float = 0.0, limits: dict | None = None, num_starts: int = 8, seed: int = 0,
                     verify=None) -> dict:
     """The optimum of ``objective`` on the surfaces of a :func:`fit_coded_surfaces` result of
-    ``space``, with each ``limited`` response at most ``1 + growth`` times its value at the
-    centre (the baseline design, where the fit's intercept lies) and each of ``limits``
+    ``space``, with each ``limited`` response at most its value at the centre (the baseline
+    design, where the fit's intercept lies) plus ``growth`` times its magnitude and each of ``limits``
     (``{response: upper limit}``, in the response's units) at most its limit, by
     :func:`~mdo_rotor.api.optimize_on_surrogates` from ``num_starts`` starts.
 
@@ -90,8 +90,10 @@ def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maxim
     if not (is_number(growth) and np.isfinite(growth) and growth > -1.0):
         raise ValueError(f"growth: expected a fraction above -1 (0.05 allows 5 % above the baseline), got {growth!r}")
     surfaces = coded_surfaces(fit)
-    limits = {**{name: (1.0 + growth) * float(surfaces[name](np.zeros(space.size))) for name in limited},
-              **(limits or {})}
+    for name in (objective, *limited, *(limits or {})):
+        choice(name, surfaces, "optimize_on_fit", "response")
+    baseline = {name: float(surfaces[name](np.zeros(space.size))) for name in limited}
+    limits = {**{name: value + growth * abs(value) for name, value in baseline.items()}, **(limits or {})}
     search = optimize_on_surrogates({name: surfaces[name] for name in (objective, *limits)}, objective, space,
                                     maximize=maximize, limits=limits, num_starts=num_starts, seed=seed)
     result = {"space": space.name, **optimum_summary(search, surfaces, space, limits)}

@@ -75,7 +75,7 @@ def design_histories(path, runs: dict, reference: dict, labels: dict | None = No
     with figure_file(path, (5.5 * len(runs), 4.2), ncols=len(runs)) as (_, axes):
         for axis, (title, designs) in zip(np.atleast_1d(axes), runs.items()):
             for name, value in reference.items():
-                base = np.where(np.asarray(value, dtype=float) == 0.0, 1.0, np.abs(np.asarray(value, dtype=float)))
+                base = np.where(np.asarray(value, dtype=float) == 0.0, 1.0, np.asarray(value, dtype=float))
                 ratios = [float(np.mean(np.asarray(design[name], dtype=float) / base)) for design in designs]
                 axis.plot(ratios, label=labels.get(name, name))
             axis.axhline(1.0, color="grey", linewidth=0.8)

@@ -63,7 +63,12 @@ class MultiobjectiveSetup:
 def implied_targets(reference: dict, change_percent: dict, beta: dict) -> dict:
     """Min Sum-beta targets a published optimum implies: at that optimum each Eq. 4 constraint of
     seed 001 is active, ``F_k = F~_k (1 + beta_k)``, so its printed change and final beta give
-    ``F~_k = F_k,ref (1 + change_k/100) / (1 + beta_k)`` (applied to ``reference``, ours)."""
+    ``F~_k = F_k,ref (1 + change_k/100) / (1 + beta_k)`` (applied to ``reference``, ours). For
+    minimized objectives with positive values, the seed's case; others are refused."""
+    bad = [name for name, value in reference.items() if not value > 0.0]
+    if bad:
+        raise ValueError(f"implied_targets: the reference objectives must be positive (minimized objectives); "
+                         f"{bad} are not")
     return {name: reference[name] * (1.0 + change_percent[name] / 100.0) / (1.0 + beta[name]) for name in reference}
 
 

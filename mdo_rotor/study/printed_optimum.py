@@ -58,7 +58,8 @@ def reoptimize_printed_surfaces(surfaces: dict, objective: str, space: CodedDesi
     optimum = space.to_physical(coded)
     result = {"coded_optimum": coded.tolist(), "optimum": dict(zip(names, optimum.tolist())),
               "rs_values": values, "rs_percent_change": _percent_changes(surfaces, values),
-              "active_constraints": [name for name, upper in limits.items() if values[name] >= upper * (1.0 - 1e-6)],
+              "active_constraints": [name for name, upper in limits.items()
+                                     if values[name] >= upper - 1e-6 * abs(upper)],
               "at_coded_bounds": [bool(abs(v) > space.bound - 1e-8) for v in coded],
               "num_starts": search.num_starts, "num_feasible": search.num_feasible, "num_at_best": search.num_at_best}
     if printed is not None:

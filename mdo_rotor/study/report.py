@@ -54,7 +54,9 @@ def _block_markdown(block) -> list:
 def render_markdown(title: str, sections, preamble=()) -> str:
     """The Markdown text of a report: ``# title``, the ``preamble`` paragraphs, then each
     :class:`Section` as a ``##`` heading and its blocks, one blank line between blocks."""
-    lines = [f"# {title}", "", *preamble] + ([""] if preamble else [])
+    lines = [f"# {title}", ""]
+    for paragraph in preamble:
+        lines += [paragraph, ""]
     for section in sections:
         lines += [f"## {section.title}", ""]
         for block in section.blocks:

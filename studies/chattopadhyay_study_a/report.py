@@ -41,8 +41,8 @@ def _table_1_value(values: dict, row: str):
 
 
 def _outcome(result: dict) -> str:
-    verdict = "converged" if result["success"] else f"not converged ({result['message']})"
-    return f"{result['cycles']} cycles and {result['analyses']} analyses, {verdict}"
+    verdict = "converged" if result["success"] else "not converged"
+    return f"{result['cycles']} cycles and {result['analyses']} analyses, {verdict} ({result['message']})"
 
 
 def summary(results: dict) -> Section:

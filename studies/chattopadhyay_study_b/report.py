@@ -9,8 +9,9 @@ from .paper import METHODS, PUBLISHED, TABLE_3, TABLE_4
 
 LABELS = {"min_sum_beta": "Min Sum-beta", "ks": "K-S"}
 REASON = ("airloads have no wake, and Eq. 21's twist as printed (+30 deg at the axis to -10 deg at the tip) "
-          "makes large 3/rev and 4/rev airloads that a change of twist removes: our reference loads are larger "
-          "than the report's, and the formulations reduce them by far more")
+          "makes large 3/rev and 4/rev airloads that a change of twist removes: our reference loads differ from "
+          "the report's (f_z ten times larger, m_z six times smaller), and the formulations reduce them by far "
+          "more")
 TABLE_3_ROWS = {"f_z": ("4/rev f_z (lb)", 3), "m_z": ("4/rev m_z (lb-ft)", 3), "f_r": ("3/rev f_r (lb)", 3),
                 "f_x": ("3/rev f_x (lb)", 3), "m_x": ("3/rev m_x (lb-ft)", 3), "m_c": ("3/rev m_c (lb-ft)", 3),
                 "power_coefficient": ("C_p", 5), "thrust": ("T (lb)", 1), "weight": ("W (lb)", 3),
@@ -37,7 +38,7 @@ def summary(results: dict) -> Section:
             for method in METHODS for name in ("f_z", "m_z")]
     outcome = "; ".join(f"{LABELS[m]} {results['methods'][m]['cycles']} cycles and {results['methods'][m]['analyses']}"
                         f" analyses, {'converged' if results['methods'][m]['success'] else 'not converged'}"
-                        for m in METHODS)
+                        f" ({results['methods'][m]['message']})" for m in METHODS)
     worst = max(results["methods"][m]["max_constraint_violation"] for m in METHODS)
     return Section("Summary", rows,
                    f"From the reference, {outcome}; the largest constraint violation at an optimum "

@@ -327,3 +327,16 @@ def test_a_fit_of_another_space_is_refused(clean_run):
     for growth in ("5 %", float("nan"), -1.0):
         with pytest.raises(ValueError, match="^growth: expected a fraction above -1"):
             optimize_on_fit(fit, SPACE, "g", limited=("y",), growth=growth)
+    with pytest.raises(ValueError, match="optimize_on_fit: unknown response 'h'"):
+        optimize_on_fit(fit, SPACE, "h")
+    with pytest.raises(ValueError, match="optimize_on_fit: unknown response 'z'"):
+        optimize_on_fit(fit, SPACE, "g", limited=("z",))
+
+
+def test_a_growth_on_a_negative_baseline_loosens_the_limit(clean_run):
+    """g's value at the centre is 2 c_1 - c_3 = -1: a growth of 0.1 allows -1 + 0.1 |-1| = -0.9 (the baseline
+    itself stays feasible), not 1.1 x (-1) = -1.1."""
+    _, path, _ = clean_run
+    fit = fit_coded_surfaces(path, SPACE, ["y", "g"])
+    result = optimize_on_fit(fit, SPACE, "y", limited=("g",), growth=0.1, num_starts=2)
+    assert result["constraint_limits"]["g"] == pytest.approx(-0.9, rel=1e-10)

@@ -90,12 +90,13 @@ def test_figure_file_with_rows_and_columns_gives_a_flat_array_of_axes(tmp_path):
     assert path.stat().st_size > 0
 
 
-def test_objective_and_design_histories_draw_one_panel_each(tmp_path):
-    """One panel per objective (lines per run, over the reference) and per run (lines per design variable)."""
+def test_objective_and_design_histories_write_their_figures(tmp_path):
+    """Objective histories (a panel per objective) and design histories (a panel per run) write PNGs, a
+    negative reference included (the ratio keeps its sign)."""
     from mdo_rotor.api import design_histories, objective_histories
 
     runs = {"A": [{"f": 2.0}, {"f": 1.0}], "B": [{"f": 2.0}, {"f": 1.5}, {"f": 1.2}]}
     objective_histories(tmp_path / "objectives.png", runs, {"f": 2.0}, {"f": "an objective"})
-    design_histories(tmp_path / "designs.png", {"A": [{"x": [1.0, 2.0]}, {"x": [1.5, 2.0]}]}, {"x": [1.0, 2.0]})
+    design_histories(tmp_path / "designs.png", {"A": [{"x": [1.0, -2.0]}, {"x": [1.5, -2.0]}]}, {"x": [1.0, -2.0]})
     assert (tmp_path / "objectives.png").read_bytes().startswith(b"\x89PNG")
     assert (tmp_path / "designs.png").read_bytes().startswith(b"\x89PNG")

@@ -67,7 +67,7 @@ def test_each_formulation_lands_on_the_front(tmp_path, method):
     assert result["max_constraint_violation"] <= 1e-6
     assert result["objective_change_percent"]["f1"] == pytest.approx(100 * (f1 / 0.81 - 1), rel=1e-12)
     assert result["values"] == {"x": pytest.approx(result["design"]["x"])}
-    assert result["analyses"] >= 0 and (tmp_path / f"{method}.sql").exists()
+    assert result["analyses"] > 0 and (tmp_path / f"{method}.sql").exists()      # the driver's cases, recorded
 
 
 def test_min_sum_beta_with_the_report_targets_on_the_approximate_optimizer(tmp_path):
@@ -97,3 +97,8 @@ def test_implied_targets_and_bad_input(tmp_path):
         run_formulation(setup(slsqp), "pareto", tmp_path / "x.sql", START)
     with pytest.raises(ValueError, match="min_sum_beta: targets are needed"):
         run_formulation(setup(slsqp), "min_sum_beta", tmp_path / "y.sql", START)
+
+
+def test_implied_targets_refuse_non_positive_references():
+    with pytest.raises(ValueError, match="must be positive .* \\['m'\\] are not"):
+        implied_targets({"f": 1.0, "m": -2.0}, {"f": -5.0, "m": -5.0}, {"f": 0.1, "m": 0.1})

@@ -28,7 +28,7 @@ def test_report_renders_title_preamble_sections_and_blocks():
         Section("Figures", Figure("f.png", "Thrust against pitch")),
     ], preamble=("Run: quick.", "Files: x."))
     assert text.split("\n") == [
-        "# A study", "", "Run: quick.", "Files: x.", "",
+        "# A study", "", "Run: quick.", "", "Files: x.", "",
         "## Tables", "", "Caption:", "", "| a | b |", "|---|---|", "| 1 | 2 |", "", "A paragraph.", "",
         "## Summary", "", "| quantity | ours | paper | difference | reason for the difference |",
         "|---|---|---|---|---|",

@@ -26,7 +26,7 @@ from .base import _add_driver_constraints, _connect, _constraints, _design_snaps
 class EpsilonLevelsComp(_FormulationComp):
     """``primary = s_p F_p`` (the driver's objective) and ``margins`` (one per other objective,
     ``(s_k F_k - e_k)/|e_k| <= 0``) from the objectives and the input ``levels`` (``e_k``, in the
-    minimized sense ``s_k F_k``, the objectives' units). Linear; analytic partials."""
+    minimized sense ``s_k F_k``, the objectives' units). Analytic partials."""
 
     def initialize(self):
         super().initialize()
@@ -76,7 +76,7 @@ class EpsilonLevelsComp(_FormulationComp):
 @dataclass
 class EpsilonConstraint(_Formulation):
     """The epsilon-constraint formulation added by :func:`epsilon_constraint`: objective
-    ``<name>.levels.primary``, constraints ``<name>.levels.margins <= 0`` and the problem's."""
+    ``<name>.primary``, constraints ``<name>.margins <= 0`` and the problem's."""
     primary: int = 0
 
     def set_levels(self, problem, levels):
@@ -93,8 +93,8 @@ class EpsilonConstraint(_Formulation):
 
 def epsilon_constraint(problem, objectives, constraints=(), *, primary=0, name="epsilon_constraint"):
     """Add the epsilon-constraint formulation to ``problem`` (an ``om.Problem`` or its model,
-    before setup): subsystem ``name`` with ``levels`` (:class:`EpsilonLevelsComp`), the driver
-    objective ``<name>.levels.primary``, the level constraints ``<name>.levels.margins <= 0`` and
+    before setup): subsystem ``name`` (an :class:`EpsilonLevelsComp`), the driver objective
+    ``<name>.primary``, the level constraints ``<name>.margins <= 0`` and
     the problem's ``constraints``. ``primary`` is the index of the minimized (or maximized)
     objective. Sweep the levels with :func:`run_epsilon_sweep`."""
     model = _model_of(problem)

@@ -51,3 +51,27 @@ def test_partials():
     rng = np.random.default_rng(3)
     problem = problem_with(rng.normal(size=(9, 6)), rng.normal(size=(9, 6)))
     assert_check_partials(problem.check_partials(method="cs", out_stream=None), atol=1e-10, rtol=1e-10)
+
+
+def test_axis_loads_of_a_trimmed_rotor_sum_to_its_hub_loads():
+    """N_b blades in the same periodic motion: the fixed-frame vertical force and torque are N_b times one
+    blade's vertical shear and moment about the shaft, harmonic by harmonic at multiples of N_b (the rotating
+    z is the fixed Z), so hub Fz (0 and 4/rev) and the mean hub Mz are 4 x the axis loads' of a 4-bladed rotor."""
+    from mdo_rotor.api import TrimmedRotorGroup, load
+
+    rotor = load("murugan2005_rotor")
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=4, num_elements=4,
+                                                           mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
+                                promotes=["*"])
+    problem.model.add_subsystem("axis", BladeLoadsAtAxisComp(max_harmonic=2 * rotor.num_blades,
+                                                             offset=float(rotor.structural_root)), promotes=["*"])
+    problem.setup()
+    problem.set_val("flight_speed", 0.3 * rotor.tip_speed)
+    problem.set_val("shaft_angle", np.radians(-4.0))
+    problem.set_val("CT_sigma_target", 0.07)
+    problem.run_model()
+    hub, axis = problem.get_val("hub_loads_nrev"), problem.get_val("axis_loads_nrev")
+    assert hub[0, 2] == pytest.approx(4.0 * axis[0, 2], rel=1e-8)
+    assert hub[4, 2] == pytest.approx(4.0 * axis[4, 2], rel=1e-8)
+    assert hub[0, 5] == pytest.approx(4.0 * axis[0, 5], rel=1e-8)
