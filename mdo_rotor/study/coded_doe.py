@@ -93,7 +93,8 @@ def optimize_on_fit(fit: dict, space: CodedDesignSpace, objective: str, *, maxim
     for name in (objective, *limited, *(limits or {})):
         choice(name, surfaces, "optimize_on_fit", "response")
     baseline = {name: float(surfaces[name](np.zeros(space.size))) for name in limited}
-    limits = {**{name: value + growth * abs(value) for name, value in baseline.items()}, **(limits or {})}
+    # b + growth |b|, written b (1 + growth sgn b) so that a positive baseline's limit is (1 + growth) b exactly
+    limits = {**{name: value * (1.0 + growth * np.sign(value)) for name, value in baseline.items()}, **(limits or {})}
     search = optimize_on_surrogates({name: surfaces[name] for name in (objective, *limits)}, objective, space,
                                     maximize=maximize, limits=limits, num_starts=num_starts, seed=seed)
     result = {"space": space.name, **optimum_summary(search, surfaces, space, limits)}
