@@ -74,7 +74,7 @@ from .study.figures import (convergence_plot, design_histories, figure_file, gro
                             surface_slice, write_n2)
 from .study.design_space import CodedDesignSpace, percent_change
 from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
-from .study.printed_optimum import reoptimize_printed_surfaces
+from .study.printed_optimum import changes_from_intercepts, reoptimize_printed_surfaces
 from .study.published import read_published
 from .study.multiobjective_runs import (FORMULATIONS, MultiobjectiveSetup, implied_targets, run_formulation,
                                        run_front)
@@ -91,6 +91,7 @@ __all__ = [
     "objective_histories",
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
+    "changes_from_intercepts",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
     "methods_beside_published",
     "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",

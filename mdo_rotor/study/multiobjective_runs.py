@@ -15,9 +15,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import openmdao.api as om
 
+from ..optimization.multiobjective.base import _design_snapshot, _restore_design
 from ..optimization.multiobjective import (DEFAULT_RHO, epsilon_constraint, global_criterion, ks_envelope,
                                            min_sum_beta, run_epsilon_sweep, run_global_criterion, run_ks_cycles)
 from ..utils.checks import choice
@@ -73,9 +73,9 @@ def implied_targets(reference: dict, change_percent: dict, beta: dict) -> dict:
 
 
 def _design(problem) -> dict:
-    names = {meta["name"] for meta in problem.model.get_design_vars(get_sizes=False).values()}
-    values = {name: np.atleast_1d(problem.get_val(name)) for name in sorted(names)}
-    return {name: float(value[0]) if value.size == 1 else value.tolist() for name, value in values.items()}
+    """The design variables as plain numbers (a scalar for one entry) for a results file."""
+    return {name: float(value.ravel()[0]) if value.size == 1 else value.tolist()
+            for name, value in _design_snapshot(problem).items()}
 
 
 def _recording_driver(setup: MultiobjectiveSetup, recorder_path: Path, **options):
@@ -184,8 +184,7 @@ def run_front(setup: MultiobjectiveSetup, recorder_path, reference: dict, levels
     started, points = time.perf_counter(), []
     for level, point in zip(levels, run_epsilon_sweep(problem, formulation,
                                                       [fraction * reference[other.name] for fraction in levels])):
-        for name, value in point.design.items():
-            problem.set_val(name, value)
+        _restore_design(problem, point.design)
         problem.run_model()
         _, worst = constraint_margins(problem, setup.constraints)
         points.append({"level": float(level), "success": point.success,

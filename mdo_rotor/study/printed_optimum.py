@@ -19,7 +19,7 @@ from .surrogate_search import optimize_on_surrogates
 EXACT_SEARCH = {"tol": 1e-12, "maxiter": 300, "feasibility_tolerance": 1e-8}
 
 
-def _percent_changes(surfaces: dict, values: dict) -> dict:
+def changes_from_intercepts(surfaces: dict, values: dict) -> dict:
     """Each value's change from its surface's intercept (the value at the centre), percent."""
     return {name: percent_change(values[name], surfaces[name].coefficients[0]) for name in surfaces}
 
@@ -57,7 +57,7 @@ def reoptimize_printed_surfaces(surfaces: dict, objective: str, space: CodedDesi
     coded, values = np.array(search.best["coded"]), search.best["values"]
     optimum = space.to_physical(coded)
     result = {"coded_optimum": coded.tolist(), "optimum": dict(zip(names, optimum.tolist())),
-              "rs_values": values, "rs_percent_change": _percent_changes(surfaces, values),
+              "rs_values": values, "rs_percent_change": changes_from_intercepts(surfaces, values),
               "active_constraints": [name for name, upper in limits.items()
                                      if values[name] >= upper - 1e-6 * abs(upper)],
               "at_coded_bounds": [bool(abs(v) > space.bound - 1e-8) for v in coded],
@@ -67,5 +67,5 @@ def reoptimize_printed_surfaces(surfaces: dict, objective: str, space: CodedDesi
         at_printed = {name: float(surface(point)) for name, surface in surfaces.items()}
         result["comparison"] = printed_agreement(optimum, printed, names)
         result["rs_at_published_optimum"] = {"coded": space.to_coded(point).tolist(), "rs_values": at_printed,
-                                             "rs_percent_change": _percent_changes(surfaces, at_printed)}
+                                             "rs_percent_change": changes_from_intercepts(surfaces, at_printed)}
     return result

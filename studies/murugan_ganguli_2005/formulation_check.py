@@ -9,7 +9,8 @@ import dataclasses
 
 import numpy as np
 
-from mdo_rotor.api import QuadraticResponseSurface, fraction, percent_change, positive, reoptimize_printed_surfaces
+from mdo_rotor.api import (QuadraticResponseSurface, changes_from_intercepts, fraction, positive,
+                           reoptimize_printed_surfaces)
 
 from .paper import ALLOWANCE, BASELINE, DESIGN_VARIABLES, NAMES, OPTIMA, PUBLISHED, SPACES, TABLE_5, printed_surfaces
 
@@ -97,9 +98,7 @@ def vibration_surface_check(*, bounds=(1.0, 2.0), num_starts: int = 20, seed: in
         values = {name: float(s(point)) for name, s in surfaces.items()}
         at_table_2[label] = {"gj_half_range": float(surfaces["J_v"].half_range[2]),
                              "coded": [float(v) for v in surfaces["J_v"].coded(point)],
-                             "rs_values": values, "rs_percent_change": {
-                                 name: percent_change(values[name], surfaces[name].coefficients[0])
-                                 for name in surfaces}}
+                             "rs_values": values, "rs_percent_change": changes_from_intercepts(surfaces, values)}
     hessians = {}
     for name, entry in PUBLISHED["surfaces"]["vibration"].items():
         coded_surface = QuadraticResponseSurface(entry["coefficients"], [f"x{i + 1}" for i in range(4)])
