@@ -158,10 +158,12 @@ class TrimmedRotorGroup(om.Group):
         elements = element_midpoints(rotor, n_e) / rotor.radius
         if self.options["planform"]:
             self.parameterized = add_parameterizations(self.add_subsystem("planform", om.Group(), promotes=["*"]),
-                                                       self.options["planform"], x, planform(rotor, x), elements)
+                                                       self.options["planform"], x, planform(rotor, x), elements,
+                                                       radius=rotor.radius)
         self.structure_outputs = add_sections(self.add_subsystem("sections", om.Group(), promotes=["*"]), rotor,
                                               self.options["structure"], n_e, x,
-                                              element_chord_given="chord" in self.parameterized)
+                                              element_chord_given="chord" in self.parameterized,
+                                              offset=planform(rotor, x)["quarter_chord_offset"])
         structure = None
         speed_trimmed = "rotor_speed" in trim
         if self.num_modes:

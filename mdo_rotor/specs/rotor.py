@@ -101,6 +101,7 @@ class RotorSpec:
     chord: SpanwiseDistribution | None = None
     twist: SpanwiseDistribution | None = None
     sweep: SpanwiseDistribution | None = None
+    quarter_chord_offset: SpanwiseDistribution | None = None
     airfoils: tuple[AirfoilStation, ...] = ()
     blade: BladeProperties | None = None
     lock_number: float | None = None
@@ -203,7 +204,7 @@ def parse_rotor(fields: Fields, name: str) -> RotorSpec:
     chord = parse_distribution(fields, "chord", "m", nonnegative=True, upper=0.5 * radius, **aero_kwargs)
     twist = parse_distribution(fields, "twist", "rad", lower=-np.radians(80.0), upper=np.radians(80.0),
                                hint=ANGLE_HINT, **aero_kwargs)
-    sweep = _parse_sweep(fields, root_r, radius)
+    sweep, offset = _parse_sweep(fields, root_r, radius)
     airfoils = _parse_airfoils(fields, root_r)
     blade_fields = fields.mapping("blade", None)
     blade = None
@@ -217,7 +218,7 @@ def parse_rotor(fields: Fields, name: str) -> RotorSpec:
     return RotorSpec(
         name, num_blades, radius, root_cutout, rotor_speed, hub, rotation, chord,
         twist if twist is not None else SpanwiseDistribution.constant(0.0, "rad"),
-        sweep, airfoils, blade, lock_number, description, fields.context.source, control_limits)
+        sweep, offset, airfoils, blade, lock_number, description, fields.context.source, control_limits)
 
 
 def _parse_hub(fields: Fields, radius: float, root_cutout: float) -> HubSpec:
@@ -248,17 +249,23 @@ def _parse_hub(fields: Fields, radius: float, root_cutout: float) -> HubSpec:
     return hub
 
 
-def _parse_sweep(fields: Fields, root_r: float, radius: float) -> SpanwiseDistribution | None:
-    """Sweep angle (rad, positive aft) given directly or from the quarter-chord line offset."""
+def _parse_sweep(fields: Fields, root_r: float, radius: float) -> tuple:
+    """Sweep angle (rad, positive aft) and the quarter-chord line's chordwise offset aft of the
+    pitch axis (m), one given and the other derived: tan(Lambda) = d(x_qc/R)/d(r/R), and a line
+    from a sweep starts on the pitch axis at the root cutout. None and None for an unswept blade."""
     if fields.has("sweep") and fields.has("quarter_chord_offset"):
         raise fields.whole_error("give 'sweep' or 'quarter_chord_offset', not both")
+    stations = np.linspace(root_r, 1.0, 201)
     if not fields.has("quarter_chord_offset"):
-        return parse_distribution(fields, "sweep", "rad", root_r=root_r, lower=-np.radians(60.0),
-                                  upper=np.radians(60.0), hint=ANGLE_HINT)
+        sweep = parse_distribution(fields, "sweep", "rad", root_r=root_r, lower=-np.radians(60.0),
+                                   upper=np.radians(60.0), hint=ANGLE_HINT)
+        if sweep is None:
+            return None, None
+        slope = np.tan(sweep(stations))
+        offset = radius * np.concatenate([[0.0], np.cumsum(0.5 * (slope[1:] + slope[:-1]) * np.diff(stations))])
+        return sweep, SpanwiseDistribution("table", stations, offset, "m")
     offset = parse_distribution(fields, "quarter_chord_offset", "m", root_r=root_r, radius=radius,
                                 lower=-radius, upper=radius)
-    # Sweep is the local angle of the quarter-chord line: tan(Lambda) = d(x/R)/d(r/R).
-    stations = np.linspace(root_r, 1.0, 201)
     slope = np.gradient(offset(stations) / radius, stations)
     if offset.form == "polynomial":
         derivative = np.polynomial.polynomial.polyder(offset.coefficients / radius)
@@ -266,7 +273,7 @@ def _parse_sweep(fields: Fields, root_r: float, radius: float) -> SpanwiseDistri
     sweep = np.arctan(slope)
     if np.max(np.abs(sweep)) > np.radians(60.0):
         raise fields.error("quarter_chord_offset", "implies sweep beyond 60 deg")
-    return SpanwiseDistribution("table", stations, sweep, "rad")
+    return SpanwiseDistribution("table", stations, sweep, "rad"), offset
 
 
 def _parse_airfoils(fields: Fields, root_r: float) -> tuple[AirfoilStation, ...]:

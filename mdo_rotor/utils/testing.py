@@ -42,9 +42,10 @@ def check_partials(component, inputs: dict, *, method: str = "cs", atol: float =
 
 def varied_planform(rotor, num_radial: int, rng) -> dict:
     """A tapered, swept, nonlinearly twisted planform at the rotor's ``num_radial`` aerodynamic
-    stations (``chord`` m, ``sweep`` and ``twist`` rad), random but far from every singular
-    point, so partials tests exercise every planform term."""
+    stations (``chord`` m, ``sweep`` and ``twist`` rad, ``quarter_chord_offset`` m), random but
+    far from every singular point, so partials tests exercise every planform term."""
     x = np.linspace(0.3, 1.0, num_radial)
     chord = float(rotor.chord(0.75)) * (1.2 - 0.4 * x) * rng.uniform(0.9, 1.1, num_radial)
     return {"chord": chord, "sweep": rng.uniform(-0.2, 0.3, num_radial),
-            "twist": np.radians(6.0 - 12.0 * x + 4.0 * x**2) + rng.uniform(-0.02, 0.02, num_radial)}
+            "twist": np.radians(6.0 - 12.0 * x + 4.0 * x**2) + rng.uniform(-0.02, 0.02, num_radial),
+            "quarter_chord_offset": chord * rng.uniform(-0.3, 0.6, num_radial)}

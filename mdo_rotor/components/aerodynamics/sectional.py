@@ -7,8 +7,10 @@ positive down through the disk (inflow plus the blade's own flapping velocity). 
 
 - inflow angle ``phi = atan2(u_p, u_t)``, resultant ``U = sqrt(u_t^2 + u_p^2)``, normal Mach
   number ``U cos(sweep)/a``;
-- quasi-steady circulatory angle at the three-quarter chord (thin-airfoil theory, pitch axis at
-  the quarter chord): ``alpha_qs = theta - phi + (c/2) theta_dot / U + 2 delta + c delta_dot/(2 U)``,
+- quasi-steady circulatory angle at the three-quarter chord (thin-airfoil theory, the section
+  pitching about an axis ``e`` aft of its quarter chord, ``u_p`` that axis' plunge; ``e`` is
+  ``ac_offset``, zero for a pitch axis at the quarter chord):
+  ``alpha_qs = theta - phi + (c/2 - e) theta_dot / U + 2 delta + c delta_dot/(2 U)``,
   where ``delta`` is a parabolic camber deformation (maximum camber over chord at mid-chord):
   its zero-lift angle is -2 delta and the rate of the deforming mean line adds the downwash
   term ``c delta_dot/(2 U)`` (Glauert expansion of the camber motion; Peters, Hsieh & Torrero,
@@ -16,10 +18,12 @@ positive down through the disk (inflow plus the blade's own flapping velocity). 
 - with attached-flow lag states (``unsteady.py``) the effective angle is
   ``alpha_e = alpha_qs - X1 - X2``, otherwise ``alpha_qs``;
 - circulatory lift ``q c cl(alpha_e, M)`` plus the apparent-mass lift of Theodorsen's theory
-  ``pi rho b^2 (h_ddot + U theta_dot + (b/2) theta_ddot)`` (b = c/2, h positive down); drag
+  ``pi rho b^2 (h_ddot + U theta_dot + (b/2 - e) theta_ddot)`` (b = c/2, h positive down); drag
   ``q c cd(alpha_e, M)``; quarter-chord moment ``q c^2 (cm(alpha_e, M) - pi delta)`` plus the
   apparent-mass moment ``-pi rho b^3 (h_ddot/2 + U theta_dot + 3 b theta_ddot/8)`` (Bisplinghoff,
-  Ashley & Halfman, Aeroelasticity, 1955, section 5-6);
+  Ashley & Halfman, Aeroelasticity, 1955, section 5-6), the apparent-mass moment that of a
+  section pitching about its quarter chord (its arm ``e`` enters the lift only: the moment's
+  ``e`` terms are of the order of the apparent mass over the section mass, a few per cent);
 - blade-frame forces: normal ``F_n = L cos phi - D sin phi`` (up, out of the rotor plane) and
   in-plane ``F_x = L sin phi + D cos phi`` (positive opposing the rotation).
 
@@ -34,23 +38,29 @@ from openmdao.utils import cs_safe
 from .airfoil import coefficients, wrap_angle
 
 
-def flow_state(u_t, u_p, theta, theta_dot, chord, sweep, speed_of_sound, camber=None, camber_rate=None):
-    """Inflow angle, resultant velocity, normal Mach number and the quasi-steady angle."""
+def flow_state(u_t, u_p, theta, theta_dot, chord, sweep, speed_of_sound, camber=None, camber_rate=None,
+               ac_offset=0.0):
+    """Inflow angle, resultant velocity, normal Mach number and the quasi-steady angle;
+    ``ac_offset`` (m) is the quarter chord forward of the pitch axis (``e``)."""
     phi = cs_safe.arctan2(u_p, u_t)
     velocity = np.sqrt(u_t**2 + u_p**2)
     mach = velocity * np.cos(sweep) / speed_of_sound
-    alpha = theta - phi + 0.5 * chord * theta_dot / velocity
+    alpha = theta - phi + (0.5 * chord - ac_offset) * theta_dot / velocity
     if camber is not None:
         alpha = alpha + 2.0 * camber + 0.5 * chord * camber_rate / velocity
     return {"inflow_angle": phi, "velocity": velocity, "mach": mach, "alpha_qs": alpha}
 
 
 def section_loads(groups, alpha_effective, inflow_angle, velocity, mach, chord, density,
-                  theta_dot=0.0, theta_ddot=0.0, plunge_acceleration=0.0, camber=None, lift_factor=1.0):
-    """Lift, drag, moment (per unit span) and blade-frame forces at every point.
+                  theta_dot=0.0, theta_ddot=0.0, plunge_acceleration=0.0, camber=None, lift_factor=1.0,
+                  ac_offset=0.0):
+    """Lift, drag, moment (per unit span, the moment about the quarter chord) and blade-frame
+    forces at every point.
 
     ``groups`` is a sequence of (evaluator, indices) assigning an airfoil to the points;
-    ``lift_factor`` scales the lift (a tip-loss weight: 0 outboard of the effective tip).
+    ``lift_factor`` scales the lift (a tip-loss weight: 0 outboard of the effective tip);
+    ``ac_offset`` (m) is the quarter chord forward of the pitch axis whose plunge acceleration is
+    ``plunge_acceleration``.
     """
     dtype = np.result_type(alpha_effective, velocity, mach, density, float)
     cl, cd, cm = (np.zeros(np.shape(alpha_effective), dtype=dtype) for _ in range(3))
@@ -61,7 +71,8 @@ def section_loads(groups, alpha_effective, inflow_angle, velocity, mach, chord, 
     q = 0.5 * density * velocity**2
     b = 0.5 * chord
     lift = lift_factor * (q * chord * cl
-                          + np.pi * density * b**2 * (plunge_acceleration + velocity * theta_dot + 0.5 * b * theta_ddot))
+                          + np.pi * density * b**2 * (plunge_acceleration + velocity * theta_dot
+                                                      + (0.5 * b - ac_offset) * theta_ddot))
     drag = q * chord * cd
     moment_coefficient = cm if camber is None else cm - np.pi * camber
     moment = q * chord**2 * moment_coefficient - np.pi * density * b**3 * (

@@ -28,6 +28,7 @@ SCALAR_DESC = {"rotor_speed": "rotor speed", "advance_ratio": "advance ratio in 
 
 
 PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the quarter-chord line, aft positive"),
+                  "quarter_chord_offset": ("m", "quarter-chord line aft of the pitch axis"),
                   "twist": ("rad", "built-in twist (the collective is measured from it)")}
 
 

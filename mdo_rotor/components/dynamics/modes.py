@@ -8,6 +8,7 @@ import numpy as np
 import scipy.linalg
 
 from ..structures.blade_properties import blade_properties
+from ..structures.swept_sections import about_pitch_axis, element_offsets
 from . import beam_fe
 from .beam_fe import DOF_PER_NODE, PHI, V, VP, W, WP
 
@@ -93,13 +94,17 @@ def blade_modes(mesh, properties, rotor_speed, condition, num_modes: int | None 
 
 
 def element_properties(rotor, mesh) -> dict:
-    """Blade properties of a rotor spec at the element midpoints, as the FE model needs them."""
-    props = blade_properties(rotor, mesh.midpoints / rotor.radius)
+    """Blade properties of a rotor spec at the element midpoints, as the FE model needs them:
+    a swept blade's offsets and polar inertia about the pitch axis (``swept_sections``)."""
+    x = mesh.midpoints / rotor.radius
+    props = blade_properties(rotor, x)
     if props["EI_flap"] is None:
         raise ValueError(f"rotor '{rotor.name}' has a rigid blade; use rigid_blade_frequencies")
-    values = {name: props[name] for name in beam_fe.PROPERTY_NAMES}
+    values = {name: np.zeros_like(x) if props[name] is None and name.endswith("offset") else props[name]
+              for name in beam_fe.PROPERTY_NAMES}
     if values["polar_inertia_per_length"] is None:
         raise ValueError(f"rotor '{rotor.name}' gives no polar inertia, which torsion needs")
+    values.update(about_pitch_axis(values, element_offsets(rotor, x)))
     return values
 
 

@@ -43,10 +43,11 @@ INERTIAL_FIELDS = (("w", "w", 0), ("v", "v", 0), ("w_rate", "w", 1), ("v_rate", 
                    ("w_accel", "w", 2), ("v_accel", "v", 2),
                    ("pitch", "pitch", 0), ("pitch_rate", "pitch", 1), ("pitch_accel", "pitch", 2))
 SHORTENING_FIELDS = ("u", "u_rate", "u_accel")
-# The blade's planform at the aerodynamic points (chord m, sweep rad, built-in twist rad) and its
-# twist at the inertial points: point fields like the deflections, so design changes reach the
-# loads point by point (``twist`` adds to the pitch, its partials are the pitch's).
-PLANFORM_FIELDS = ("chord", "sweep", "twist")
+# The blade's planform at the aerodynamic points (chord m, sweep rad, built-in twist rad, the
+# quarter-chord line's offset aft of the pitch axis m) and its twist at the inertial points: point
+# fields like the deflections, so design changes reach the loads point by point (``twist`` adds to
+# the pitch, its partials are the pitch's).
+PLANFORM_FIELDS = ("chord", "sweep", "twist", "quarter_chord_offset")
 CONTROLS = ("collective", "cyclic_cos", "cyclic_sin")
 AERO_SCALARS = ("rotor_speed", "advance_ratio", "normal_flow_ratio", "inflow_0", "inflow_sin", "inflow_cos",
                 "density", "speed_of_sound") + CONTROLS
@@ -136,9 +137,12 @@ def aero_loads(p, s, g: GridPoints, section, second_order: bool = True):
     g : GridPoints
         The aerodynamic points.
     section : dict
-        Fixed section data (:func:`section_data`): ``ac_offset`` (m, forward of the elastic
-        axis), ``lift_factor`` (tip-loss weights), flat, and the airfoil ``groups`` of
-        :func:`sectional.section_loads`.
+        Fixed section data (:func:`section_data`): ``ac_offset`` (m, the section's quarter chord
+        forward of its elastic axis), ``lift_factor`` (tip-loss weights), flat, and the airfoil
+        ``groups`` of :func:`sectional.section_loads`. The aerodynamic centre lies
+        ``ac_offset - quarter_chord_offset`` forward of the pitch axis: its lift twists the blade
+        about the axis, and the pitch rate moves the three-quarter chord by the whole arm from
+        the axis (``sectional.flow_state``).
     second_order : bool
         Rotate the normal force and the in-plane force into the blade frame to second order in the
         slopes (the section's normal ``(-w_r, -v_r w_r, 1 - w_r^2/2)``, its lead direction
@@ -167,14 +171,15 @@ def aero_loads(p, s, g: GridPoints, section, second_order: bool = True):
     theta_ddot = omega**2 * (theta_accel + p["pitch_accel"])
     camber = p.get("camber")
     chord = p["chord"]
+    ac_offset = section["ac_offset"] - p["quarter_chord_offset"]
     flow = sectional.flow_state(u_t, u_p, theta, theta_dot, chord, p["sweep"],
-                                s["speed_of_sound"], camber, p.get("camber_rate"))
+                                s["speed_of_sound"], camber, p.get("camber_rate"), ac_offset)
     alpha = flow["alpha_qs"]
     if "lag_state_1" in p:
         alpha = alpha - p["lag_state_1"] - p["lag_state_2"]
     loads = sectional.section_loads(section["groups"], alpha, flow["inflow_angle"], flow["velocity"], flow["mach"],
                                     chord, s["density"], theta_dot, theta_ddot,
-                                    -omega**2 * p["w_accel"], camber, section["lift_factor"])
+                                    -omega**2 * p["w_accel"], camber, section["lift_factor"], ac_offset)
     normal, inplane = loads["normal_force"], loads["inplane_force"]
     radial_drag = 0.5 * s["density"] * chord * loads["cd"] * flow["velocity"] * u_r
     # The lift of a flapped and lagged blade then puts no spurious moment about its lag hinge or
@@ -184,7 +189,7 @@ def aero_loads(p, s, g: GridPoints, section, second_order: bool = True):
     return {"f_x": -w_r * normal + v_r * inplane + radial_drag,
             "f_y": -tilt_v * inplane - v_r * w_r * normal,
             "f_z": tilt_w * normal,
-            "m_x": loads["moment"] + section["ac_offset"] * normal,
+            "m_x": loads["moment"] + ac_offset * normal,
             "alpha_qs": flow["alpha_qs"], "velocity": flow["velocity"], "mach": flow["mach"]}
 
 
@@ -301,14 +306,17 @@ def tip_loss_weights(rotor, num_radial: int, tip_loss_factor: float):
 
 
 def planform(rotor, r_over_R) -> dict:
-    """The rotor file's chord (m), sweep and built-in twist (rad) at stations ``r_over_R``: the
-    defaults of the :data:`PLANFORM_FIELDS` inputs."""
+    """The rotor file's chord (m), sweep and built-in twist (rad) and quarter-chord offset (m,
+    aft of the pitch axis) at stations ``r_over_R``: the defaults of the :data:`PLANFORM_FIELDS`
+    inputs."""
     x = np.asarray(r_over_R, dtype=float)
     if rotor.chord is None:
         raise ValueError(f"rotor '{rotor.name}' needs a chord for the aeroelastic response")
     return {"chord": np.asarray(rotor.chord(x), dtype=float) * np.ones_like(x),
             "sweep": np.zeros_like(x) if rotor.sweep is None else np.asarray(rotor.sweep(x), dtype=float) * np.ones_like(x),
-            "twist": np.asarray(rotor.twist(x), dtype=float) * np.ones_like(x)}
+            "twist": np.asarray(rotor.twist(x), dtype=float) * np.ones_like(x),
+            "quarter_chord_offset": np.zeros_like(x) if rotor.quarter_chord_offset is None
+            else np.asarray(rotor.quarter_chord_offset(x), dtype=float) * np.ones_like(x)}
 
 
 def section_data(rotor, r_over_R, num_azimuth: int, lift_weights=None) -> dict:

@@ -191,13 +191,18 @@ class PowerTwistComp(_DistributionComp):
 class LiftingLineSweepComp(_DistributionComp):
     """Sweep of a polynomial quarter-chord line, seed 001 Eqs. 29-31
     (``parameterizations.lifting_line_sweep``): ``coefficients`` are eps_1, eps_2, ... Unset, the
-    line whose slope fits the tangent of the rotor file's sweep."""
+    line whose slope fits the tangent of the rotor file's sweep. With ``radius`` (m; the analysis
+    group sets it) the line itself is an output too, ``quarter_chord_offset`` (m, aft of the pitch
+    axis) at the same stations: the offsets of the swept sections
+    (``structures.swept_sections``)."""
 
     PARAMETERS: ClassVar[dict] = {"coefficients": (None, "eps_k of x_c/R = sum_k eps_k (r/R)^k, k from 1")}
     FIELDS = ("sweep",)
 
     def declare_parameter_options(self):
         self.options.declare("degree", types=int, default=2, lower=1, desc="degree of the quarter-chord line")
+        self.options.declare("radius", types=float, default=None, allow_none=True,
+                             desc="rotor radius (m): output the quarter-chord line too")
 
     def parameter_sizes(self):
         return {"coefficients": self.options["degree"]}
@@ -208,6 +213,24 @@ class LiftingLineSweepComp(_DistributionComp):
     def fit(self, x, values):
         k = np.arange(1, self.options["degree"] + 1)
         return {"coefficients": _least_squares(k[None, :] * x[:, None] ** (k[None, :] - 1), np.tan(values))}
+
+    def setup(self):
+        super().setup()
+        if self.options["radius"] is not None:
+            x = self.options["r_over_R"]
+            self.add_output("quarter_chord_offset", val=np.zeros(len(x)), units="m",
+                            desc="quarter-chord line aft of the pitch axis at the stations")
+            self.declare_partials("quarter_chord_offset", "coefficients", val=self._offset_rows(x))
+
+    def _offset_rows(self, x):
+        """d offset / d eps_k = R x^k (stations, degree)."""
+        k = np.arange(1, self.options["degree"] + 1)
+        return self.options["radius"] * x[:, None] ** k[None, :]
+
+    def compute(self, inputs, outputs):
+        super().compute(inputs, outputs)
+        if self.options["radius"] is not None:
+            outputs["quarter_chord_offset"] = self._offset_rows(self.options["r_over_R"]) @ inputs["coefficients"]
 
 
 class PiecewiseLinearComp(_DistributionComp):
@@ -245,13 +268,15 @@ PARAMETERIZATIONS = (PolynomialDistributionComp, TaperedChordComp, PowerTwistCom
                      PiecewiseLinearComp)
 
 
-def add_parameterizations(group, planform: dict, r_over_R, reference: dict, element_r_over_R=None) -> set:
+def add_parameterizations(group, planform: dict, r_over_R, reference: dict, element_r_over_R=None,
+                          radius=None) -> set:
     """Add one parameterization per planform field (``planform``: field -> component) to
     ``group`` at the stations ``r_over_R``, each as ``<field>_parameterization`` with its
     parameters promoted as ``<field>_<parameter>`` (``chord_taper_ratio``, ``twist_coefficients``
     ...), its output as the field, and unset parameters fitted to ``reference`` (field -> the
     rotor file's values at the stations); a chord parameterization also gives ``element_chord``
-    at ``element_r_over_R`` when given. Returns the parameterized fields."""
+    at ``element_r_over_R`` when given, and with ``radius`` (m) a lifting-line sweep gives its
+    ``quarter_chord_offset``. Returns the parameterized fields (and ``quarter_chord_offset``)."""
     for field, comp in planform.items():
         if field not in FIELD_UNITS:
             raise ValueError(f"planform field '{field}' is not one of {', '.join(FIELD_UNITS)}")
@@ -265,7 +290,13 @@ def add_parameterizations(group, planform: dict, r_over_R, reference: dict, elem
         if field == "chord" and element_r_over_R is not None:
             comp.options["element_r_over_R"] = np.asarray(element_r_over_R, dtype=float)
             outputs.append("element_chord")
+        if isinstance(comp, LiftingLineSweepComp) and radius is not None:
+            comp.options["radius"] = float(radius)
+            outputs.append("quarter_chord_offset")
         group.add_subsystem(f"{field}_parameterization", comp,
                             promotes_inputs=[(name, f"{field}_{name}") for name in comp.PARAMETERS],
                             promotes_outputs=outputs)
-    return set(planform)
+    given = set(planform)
+    if any(isinstance(comp, LiftingLineSweepComp) and radius is not None for comp in planform.values()):
+        given.add("quarter_chord_offset")
+    return given

@@ -12,6 +12,7 @@ from ..dynamics import beam_fe
 from ..dynamics.blade_modes_comp import PROPERTY_UNITS
 from ..planform.parameterization_comps import claim
 from .blade_properties import blade_properties
+from .swept_sections import OFFSET_PROPERTIES, SweptSectionComp
 
 ELEMENT_PROPERTIES = beam_fe.PROPERTY_NAMES        # what the modes and the loads take, per element
 RIGID_PROPERTIES = ("mass_per_length", "cg_offset", "polar_inertia_per_length")
@@ -123,17 +124,25 @@ def segment_overlap(rotor, num_elements: int, num_segments: int) -> np.ndarray:
     return np.clip(high - low, 0.0, None) / np.diff(edges_e)[:, None]
 
 
-def add_sections(group, rotor, model, num_elements: int, chord_stations, element_chord_given: bool = False) -> tuple:
+def add_sections(group, rotor, model, num_elements: int, chord_stations, element_chord_given: bool = False,
+                 offset=None) -> tuple:
     """The section models of a trimmed rotor in ``group``: ``model`` (a component with the class
     attribute ``ELEMENT_OUTPUTS``, the element properties it outputs; None for none) and a
     :class:`BladePropertiesComp` for the element properties the modes and the loads need that it
     leaves out (all of them without a model). A model with the options ``rotor`` and
     ``num_elements`` left None gets the rotor's; a chord-scaled model gets ``element_chord`` from
     an :class:`ElementChordComp` on the chord at ``chord_stations`` unless
-    ``element_chord_given`` (a chord parameterization gives it). Returns the names the model
-    outputs (with ``structural_area`` when it gives one)."""
+    ``element_chord_given`` (a chord parameterization gives it).
+
+    The offsets and the polar inertia of the section models are about each section's own
+    elastic axis (promoted as ``section_cg_offset`` ...); a :class:`SweptSectionComp` refers them
+    to the pitch axis through the input ``quarter_chord_offset`` at ``chord_stations`` (default
+    ``offset``, the rotor file's; zero for an unswept blade, where the outputs equal the
+    inputs). Returns the names the model outputs (with ``structural_area`` when it gives one)."""
     rigid = rotor.blade.rigid
     needed = RIGID_PROPERTIES if rigid else ELEMENT_PROPERTIES
+    referred = tuple(name for name in OFFSET_PROPERTIES if name in needed)
+    renamed = [(name, f"section_{name}") for name in referred]
     provided = ()
     if model is not None:
         provided = getattr(model, "ELEMENT_OUTPUTS", None)
@@ -148,7 +157,7 @@ def add_sections(group, rotor, model, num_elements: int, chord_stations, element
             group.add_subsystem("element_chord", ElementChordComp(rotor=rotor, num_elements=num_elements,
                                                                   chord_stations=np.asarray(chord_stations, dtype=float)),
                                 promotes=["*"])
-        group.add_subsystem("model", model, promotes=["*"])
+        group.add_subsystem("model", model, promotes=[pair for pair in renamed if pair[0] in provided] + ["*"])
         if getattr(model, "PROVIDES_AREA", False):
             provided = (*provided, "structural_area")
     rest = tuple(name for name in needed if name not in provided)
@@ -157,5 +166,9 @@ def add_sections(group, rotor, model, num_elements: int, chord_stations, element
         raise ValueError(f"rotor '{rotor.name}' gives no polar inertia, which torsion needs")
     if rest:
         group.add_subsystem("file", BladePropertiesComp(rotor=rotor, num_elements=num_elements, properties=rest),
-                            promotes=["*"])
+                            promotes=[pair for pair in renamed if pair[0] in rest] + ["*"])
+    group.add_subsystem("pitch_axis", SweptSectionComp(
+        r_over_R=np.asarray(chord_stations, dtype=float), element_r_over_R=element_midpoints(rotor, num_elements)
+        / rotor.radius, properties=referred, offset=None if offset is None else np.asarray(offset, dtype=float)),
+        promotes=["*"])
     return provided
