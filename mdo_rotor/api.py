@@ -10,10 +10,12 @@ from .components.planform.parameterization_comps import (
     PowerTwistComp,
     TaperedChordComp,
 )
+from .components.planform.solidity_comp import SolidityComp, annulus_midpoints
 from .components.structures.blade_mass_comp import BladeMassComp
 from .components.structures.blade_properties_comp import BladePropertiesComp
 from .components.structures.box_beam_comp import BoxBeamComp
 from .components.structures.generic_stiffness_comp import GenericStiffnessBladeComp
+from .components.structures.swept_sections import SweptSectionComp
 from .components.structures.two_cell_blade_comp import TwoCellBladeComp
 from .components.structures.uniform_blade_comp import UniformBladeComp
 from .components.surrogates.recorded_cases import fit_recorded_cases
@@ -25,6 +27,7 @@ from .components.surrogates.strain_ann_comp import StrainANNComp
 from .components.surrogates.surrogate_comp import SurrogateComp
 from .components.trim.axis_loads_comp import BladeLoadsAtAxisComp
 from .components.trim.load_index_comp import HubLoadIndexComp
+from .models.blade_modes import BladeModesGroup
 from .models.rotor_performance import RotorPerformanceGroup
 from .models.trimmed_rotor import TrimmedRotorGroup
 from .models.trimmed_vehicle import TrimmedVehicleGroup
@@ -111,7 +114,8 @@ __all__ = [
     "min_sum_beta", "number", "Objective", "optimize_on_surrogates", "OrthotropicMaterial", "percent_change",
     "PiecewiseLinearComp", "PolynomialDistributionComp", "PowerTwistComp", "printed_agreement",
     "QuadraticResponseSurface", "read_published", "read_recorded_cases", "ResponseSurfaceComp",
-    "RotorPerformanceGroup", "RotorSpec", "run_analysis", "run_global_criterion", "run_ks_cycles",
+    "RotorPerformanceGroup", "RotorSpec", "SolidityComp", "annulus_midpoints", "SweptSectionComp",
+    "BladeModesGroup", "run_analysis", "run_global_criterion", "run_ks_cycles",
     "run_laminate_design", "run_recorded_doe", "SAODriver", "SMTSurrogate", "SpanwiseDistribution", "start_points",
     "StrainANN", "StrainANNComp", "Study", "study_arguments", "study_output", "StudyOutput", "surface_summary",
     "SurrogateComp",

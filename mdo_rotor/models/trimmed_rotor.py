@@ -129,6 +129,10 @@ class TrimmedRotorGroup(om.Group):
         self.options.declare("newton_maxiter", types=int, default=30, desc="Newton iterations")
         self.options.declare("planform", types=dict, default={}, recordable=False,
                              desc="field (chord, twist, sweep) -> parameterization component feeding it")
+        self.options.declare("structural_collective", types=float, default=0.0,
+                             desc="pitch over the built-in twist (rad) at which the modal basis is computed: "
+                                  "the principal axes turn with the pitch, which matters for a proprotor "
+                                  "in cruise (about 60 deg); the default is the built-in twist alone")
         self.options.declare("track_modes", types=bool, default=False,
                              desc="each mode output follows a mode of the rotor file's blade by shape correlation")
         self.options.declare("structure", default=None, allow_none=True, recordable=False,
@@ -178,6 +182,7 @@ class TrimmedRotorGroup(om.Group):
                 structure.add_subsystem("modes", BladeModesComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,
                                                                 mode_counts=self.options["mode_counts"],
                                                                 discrete_types=discrete, twist_stations=x,
+                                                                collective=self.options["structural_collective"],
                                                                 track_modes=self.options["track_modes"]),
                                         promotes=["*"])
             structure.add_subsystem("modal", ModalCoefficientsComp(rotor=rotor, num_elements=n_e, num_modes=self.num_modes,

@@ -74,6 +74,7 @@ def test_piecewise_linear_reproduces_a_line_and_interpolates():
     (TaperedChordComp(), {"root": 0.45, "taper_ratio": 0.7, "tip_length": 0.3, "tip_shape": 0.6}),
     (PowerTwistComp(field="twist"), {"root": 0.5, "tip_ratio": -0.4, "exponent": 1.7}),
     (LiftingLineSweepComp(field="sweep"), {"coefficients": [0.03, 0.07]}),
+    (LiftingLineSweepComp(field="sweep", radius=3.81), {"coefficients": [0.03, 0.07]}),     # and its line
     (PiecewiseLinearComp(field="twist", control_points=np.array([0.2, 0.6, 1.0])), {"control_values": [0.3, 0.0, -0.2]}),
 ])
 def test_partials(comp, values):
@@ -81,6 +82,46 @@ def test_partials(comp, values):
     comp.options["values"] = values
     comp.options["element_r_over_R"] = np.array([0.05, 0.5, 0.97])      # element_chord for a chord
     check_partials(comp, {}, atol=1e-10, rtol=1e-10)
+
+
+def test_lifting_line_offset_is_eq_29_and_the_rotor_files_line():
+    """The quarter-chord line x/R = eps_1 y + eps_2 y^2 (Eq. 29) at Table 6's reference eps, in
+    metres: at the tip (0.0349 + 0.0707) R = 1.32 ft (the digest's tip offset), and the rotor
+    file's quarter_chord_offset at every station."""
+    rotor = load("chattopadhyay_proprotor")
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("line", LiftingLineSweepComp(field="sweep", r_over_R=np.append(X, 1.0),
+                                                             radius=rotor.radius,
+                                                             values={"coefficients": [0.0349, 0.0707]}))
+    problem.setup()
+    problem.run_model()
+    offset = problem.get_val("line.quarter_chord_offset", units="ft")
+    assert offset[-1] == pytest.approx(0.1056 * 12.5, rel=1e-12)
+    assert problem.get_val("line.quarter_chord_offset")[:-1] == pytest.approx(rotor.quarter_chord_offset(X), rel=1e-12)
+
+
+def test_solidity_is_eq_8_of_the_three_proprotor_designs():
+    """Eq. 8 taken literally (c_e = (1/R) int_{0.0365R}^R c dr) on Table 6's chord coefficients gives
+    Table 5's mean chords 1.48, 2.07, 2.52 ft and solidities N c_e/(pi R) = 0.113, 0.158, 0.193
+    (the digest's 1.481, 2.068, 2.520 ft at 40 annuli, midpoint rule); constant partials."""
+    from mdo_rotor.components.planform.solidity_comp import SolidityComp, annulus_midpoints
+
+    rotor = load("chattopadhyay_proprotor")
+    x, _ = annulus_midpoints(rotor, 40)
+    designs = {"reference": ([0.121, -0.152, -0.487, -0.461], 1.481, 0.113),
+               "min_sum_beta": ([0.165, -0.158, -0.416, -0.372], 2.068, 0.158),
+               "ks": ([0.185, -0.096, -0.213, -0.451], 2.520, 0.193)}
+    for coefficients, mean_chord, solidity in designs.values():
+        problem = om.Problem(reports=False)
+        problem.model.add_subsystem("chord", PolynomialDistributionComp(
+            field="chord", r_over_R=x, degree=3, about=0.75, scale=rotor.radius,
+            values={"coefficients": np.array(coefficients)}), promotes=["*"])
+        problem.model.add_subsystem("solidity", SolidityComp(rotor=rotor, num_annuli=40), promotes=["*"])
+        problem.setup(force_alloc_complex=True)
+        problem.run_model()
+        assert problem.get_val("mean_chord", units="ft")[0] == pytest.approx(mean_chord, abs=6e-4)
+        assert problem.get_val("solidity")[0] == pytest.approx(solidity, abs=6e-4)
+    check_partials(SolidityComp(rotor=rotor, num_annuli=7), {}, atol=1e-12, rtol=1e-12)
 
 
 def test_wrong_field_and_parameter_are_named():
