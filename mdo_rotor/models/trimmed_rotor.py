@@ -86,7 +86,10 @@ class TrimmedRotorGroup(om.Group):
     ``centrifugal_force``, ``root_centrifugal_force`` and, with a section model that gives the
     structural area, ``centrifugal_stress`` and ``root_centrifugal_stress``
     (:class:`BladeMassComp`). The planform, the section models, the mass properties and mode
-    tracking are described in docs/theory/blade_design.md.
+    tracking are described in docs/theory/blade_design.md. The modal basis is that of the blade
+    pitched to ``structural_collective`` over its built-in twist (default none): the modes do not
+    follow the trimmed collective, so a rotor far from its built-in pitch (a proprotor in cruise,
+    about 60 deg) gives the pitch it flies at.
     """
 
     def initialize(self):

@@ -34,7 +34,7 @@ class SolidityComp(om.ExplicitComponent):
     def setup(self):
         rotor = self.options["rotor"]
         x, width = annulus_midpoints(rotor, self.options["num_annuli"])
-        chord = np.asarray(rotor.chord(x), dtype=float) * np.ones_like(x) if rotor.chord is not None else np.ones_like(x)
+        chord = np.ones_like(x) if rotor.chord is None else np.asarray(rotor.chord(x), dtype=float) * np.ones_like(x)
         self.add_input("chord", val=chord, units="m", desc="chord at the annulus midpoints")
         self.add_output("mean_chord", val=1.0, units="m", desc="mean chord c_e of Eq. 8")
         self.add_output("solidity", val=0.1, desc="N_b c_e/(pi R)")
