@@ -46,6 +46,7 @@ from .optimization.multiobjective import (
     ks_envelope,
     min_sum_beta,
     run_epsilon_sweep,
+    switch_rho_when_feasible,
     run_global_criterion,
     run_ks_cycles,
 )
@@ -97,7 +98,7 @@ __all__ = [
     "changes_from_intercepts",
     "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
     "methods_beside_published",
-    "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
+    "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep", "switch_rho_when_feasible",
     "BLADE_LOAD_TABLES", "blade_load_selections",
     "add_selected_outputs", "constraint_margins", "recorded_cycles",
     "FORMULATIONS", "MultiobjectiveSetup", "implied_targets", "run_formulation", "run_front",

@@ -20,7 +20,8 @@ class BladeModesGroup(om.Group):
     stations (chord for the chord-scaled section models, twist for the beam's pretwist, the sweep
     parameterization's quarter-chord line for the section offsets), the section models
     (``structure``, the rest from the rotor file) referred to the pitch axis, the
-    :class:`BladeModesComp` at the pitch ``collective`` over the built-in twist, and the
+    :class:`BladeModesComp` at the pitch ``collective`` over the built-in twist (with
+    ``track_modes``, each output mode following one of the rotor file's blade), and the
     :class:`BladeMassComp`.
 
     Promoted inputs: ``rotor_speed`` (rad/s), the parameterizations' parameters
@@ -38,6 +39,8 @@ class BladeModesGroup(om.Group):
         self.options.declare("mode_counts", types=dict, default=None, allow_none=True,
                              desc="flap, lag, torsion mode counts instead of num_modes")
         self.options.declare("collective", types=float, default=0.0, desc="pitch over the built-in twist (rad)")
+        self.options.declare("track_modes", types=bool, default=False,
+                             desc="each mode output follows a mode of the rotor file's blade by shape correlation")
         self.options.declare("planform", types=dict, default={}, recordable=False,
                              desc="field (chord, twist, sweep) -> parameterization component")
         self.options.declare("structure", default=None, allow_none=True, recordable=False,
@@ -59,7 +62,8 @@ class BladeModesGroup(om.Group):
                      offset=self.defaults["quarter_chord_offset"])
         self.add_subsystem("modes", BladeModesComp(rotor=rotor, num_elements=n_e, num_modes=self.options["num_modes"],
                                                    mode_counts=self.options["mode_counts"], twist_stations=x,
-                                                   collective=self.options["collective"]), promotes=["*"])
+                                                   collective=self.options["collective"],
+                                                   track_modes=self.options["track_modes"]), promotes=["*"])
         self.add_subsystem("mass", BladeMassComp(rotor=rotor, num_elements=n_e), promotes=["*"])
 
     @property

@@ -198,13 +198,30 @@ class SAODriver(DriverCore):
         """Exact totals at the model's point, in driver scaling: objective gradient (n,), row
         gradients (m, n) and the composite responses' gradients (model units per scaled x).
 
-        The objective and constraints come from the driver's own total Jacobian (OpenMDAO applies
-        units and scaling); the composite's responses, which are no driver responses, from the
-        problem's ``compute_totals`` in model units, divided by ``d(scaled x)/d(model x)``."""
-        totals = self._compute_totals(return_format="dict", driver_scaling=True)
+        Without a composite objective the objective and constraints come from the driver's own
+        total Jacobian (OpenMDAO applies units and scaling). With one, its responses are no
+        driver responses: one ``compute_totals`` of the problem in model units gives them with the
+        driver's responses, which are then scaled here (``driver_core.affine``). One call for all,
+        so that a model whose totals are approximated (``approx_totals``: one analysis per design
+        variable) is perturbed once per cycle and always for the same outputs."""
+        if self._composite_names:
+            names = [next(iter(self._objs)), *self._cons]
+            problem = self._problem()
+            raw = problem.compute_totals(of=names + list(self._composite_names), wrt=self._dv_names,
+                                         return_format="dict", driver_scaling=False)
 
-        def block(name):
-            return np.hstack([np.atleast_2d(totals[name][dv]) for dv in self._dv_names])
+            def block(name):
+                rows = np.hstack([np.atleast_2d(raw[name][dv]) for dv in self._dv_names]) / self._dv_slope[None, :]
+                if name in self._composite_names:
+                    return rows
+                meta = self._responses[name]
+                slope, _ = affine(meta, rows.shape[0])
+                return slope[:, None] * rows
+        else:
+            totals = self._compute_totals(return_format="dict", driver_scaling=True)
+
+            def block(name):
+                return np.hstack([np.atleast_2d(totals[name][dv]) for dv in self._dv_names])
 
         grad_f = block(next(iter(self._objs)))[0]
         n = grad_f.size
@@ -212,10 +229,7 @@ class SAODriver(DriverCore):
         grad_rows = self._row_sign[:, None] * grad_con[self._row_index]
         grad_responses = None
         if self._composite_names:
-            problem = self._problem()
-            raw = problem.compute_totals(of=self._composite_names, wrt=self._dv_names, return_format="array",
-                                         driver_scaling=False)
-            grad_responses = np.atleast_2d(raw) / self._dv_slope[None, :]
+            grad_responses = np.vstack([block(name) for name in self._composite_names])
             if grad_responses.shape != (self._model_at.responses.size, n):
                 raise RuntimeError(f"{self.msginfo}: the derivatives of the composite responses "
                                    f"{self._composite_names} have shape {grad_responses.shape}; their values have "

@@ -60,16 +60,21 @@ class MultiobjectiveSetup:
     describe: Callable | None = field(default=None)
 
 
-def implied_targets(reference: dict, change_percent: dict, beta: dict) -> dict:
+def implied_targets(reference: dict, change_percent: dict, beta: dict, maximized=()) -> dict:
     """Min Sum-beta targets a published optimum implies: at that optimum each Eq. 4 constraint of
-    seed 001 is active, ``F_k = F~_k (1 + beta_k)``, so its printed change and final beta give
-    ``F~_k = F_k,ref (1 + change_k/100) / (1 + beta_k)`` (applied to ``reference``, ours). For
-    minimized objectives with positive values, the seed's case; others are refused."""
+    seed 001 is active, ``F_k = F~_k (1 + s_k beta_k)`` (``s_k = +1`` minimized, ``-1`` for the
+    names in ``maximized``: the optimum falls short of its target by beta), so its printed change
+    and final beta give ``F~_k = F_k,ref (1 + change_k/100) / (1 + s_k beta_k)`` (applied to
+    ``reference``, ours). The objectives must be positive (Eq. 4 divides by the target); others
+    are refused."""
     bad = [name for name, value in reference.items() if not value > 0.0]
     if bad:
-        raise ValueError(f"implied_targets: the reference objectives must be positive (minimized objectives); "
-                         f"{bad} are not")
-    return {name: reference[name] * (1.0 + change_percent[name] / 100.0) / (1.0 + beta[name]) for name in reference}
+        raise ValueError(f"implied_targets: the reference objectives must be positive; {bad} are not")
+    unknown = set(maximized) - set(reference)
+    if unknown:
+        raise ValueError(f"implied_targets: maximized objectives {sorted(unknown)} are not in the reference")
+    return {name: reference[name] * (1.0 + change_percent[name] / 100.0)
+            / (1.0 + (-1.0 if name in maximized else 1.0) * beta[name]) for name in reference}
 
 
 def _design(problem) -> dict:
@@ -106,15 +111,40 @@ def _formulation_problem(setup: MultiobjectiveSetup, method: str, recorder_path:
         formulation = min_sum_beta(problem, objectives, targets, constraints, **beta)
         problem.driver = _recording_driver(setup, recorder_path)
     elif method == "ks":
-        formulation = ks_envelope(problem, objectives, constraints, rho=rho, constraints_to_driver=True)
+        formulation = ks_envelope(problem, objectives, constraints, rho=rho(0, []) if callable(rho) else rho,
+                                  constraints_to_driver=True)
         problem.driver = _recording_driver(setup, recorder_path, composite_objective=formulation,
-                                           cycle_callback=formulation.update_normalisation)
+                                           cycle_callback=_ks_cycle_start(formulation, rho))
     else:                                           # the front
         formulation = epsilon_constraint(problem, objectives, constraints, primary=primary)
         problem.driver = _recording_driver(setup, recorder_path)
     problem.setup()
     setup.prepare(problem)
     return problem, formulation
+
+
+@dataclass(frozen=True)
+class CycleStart:
+    """A K-S cycle's start as a draw-down schedule sees it (the largest normalised constraint
+    there, before the cycle's normalisation), like :class:`~mdo_rotor.api.KSCycle`."""
+    max_constraint: float
+
+
+def _ks_cycle_start(formulation, rho):
+    """The SAO driver's cycle callback: freeze F_k0 and g_max and, for a schedule ``rho(cycle,
+    history)`` (e.g. :func:`~mdo_rotor.api.switch_rho_when_feasible`), set the cycle's draw-down
+    factor from the starts so far."""
+    if not callable(rho):
+        return formulation.update_normalisation
+    starts = []
+
+    def begin(problem):
+        starts.append(CycleStart(float(formulation.max_constraint(problem))))
+        formulation.update_normalisation(problem, rho=rho(len(starts) - 1, starts[:-1]))
+        formulation.rho_history.append(formulation.rho)
+
+    formulation.rho_history = []
+    return begin
 
 
 def _changes(objectives, values, reference: dict) -> dict:
@@ -125,8 +155,9 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
                     beta=None, rho=DEFAULT_RHO) -> dict:
     """One formulation (``"global_criterion"`` with its single-objective pre-runs,
     ``"min_sum_beta"`` with ``targets`` and ``beta`` (``beta_initial``, ``beta_lower``,
-    ``beta_upper``), ``"ks"`` with ``rho``, its F_k0 and g_max frozen at each cycle's start and
-    the constraints also passed to the driver) from the start to its optimum, recorded in
+    ``beta_upper``), ``"ks"`` with ``rho`` (a number, or a schedule ``rho(cycle, history)`` of
+    the cycle starts so far, each with its ``max_constraint``), its F_k0 and g_max frozen at each
+    cycle's start and the constraints also passed to the driver) from the start to its optimum, recorded in
     ``recorder_path``. ``reference``: the objectives at the start ({name: value}, the
     objectives' units).
 
@@ -134,8 +165,9 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
     ``objectives``, ``objective_change_percent``, ``constraints`` and
     ``max_constraint_violation`` (:func:`~mdo_rotor.api.constraint_margins`), ``design``,
     ``values`` (``describe``), ``cycles`` and ``history`` (every recorded cycle, each with its
-    objectives and design), ``analyses`` (exact analyses recorded), ``seconds`` and, for the global
-    criterion, ``ideal`` (the single-objective optima) and ``ideal_success``."""
+    objectives and design), ``analyses`` (exact analyses recorded), ``seconds``, for the global
+    criterion ``ideal`` (the single-objective optima) and ``ideal_success``, and for K-S with a
+    schedule on the sequential approximate optimizer ``rho_per_cycle``."""
     method = choice(method, FORMULATIONS, "method", "formulation")
     path = Path(recorder_path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -147,11 +179,13 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
         extra = {"ideal": dict(zip((o.name for o in setup.objectives), result.ideal_values.tolist())),
                  "ideal_success": list(result.ideal_success)}
     elif method == "ks" and "cycle_callback" not in problem.driver.options:
-        cycles = run_ks_cycles(problem, formulation)
+        cycles = run_ks_cycles(problem, formulation, rho=rho if callable(rho) else None)
         success = bool(cycles.converged and cycles.history[-1].driver_success)
         extra = {"ks_cycles": len(cycles.history), "ks_message": cycles.message}
     else:
         success = bool(problem.run_driver().success)
+        if getattr(formulation, "rho_history", None) is not None:
+            extra = {"rho_per_cycle": list(formulation.rho_history)}
     problem.run_model()
     seconds = time.perf_counter() - started
     values = formulation.objective_values(problem)

@@ -14,7 +14,7 @@ import openmdao.api as om
 import pytest
 
 from mdo_rotor.api import (Constraint, MultiobjectiveSetup, Objective, SAODriver, implied_targets, run_formulation,
-                           run_front)
+                           run_front, switch_rho_when_feasible)
 
 
 def front_f2(f1):
@@ -81,6 +81,20 @@ def test_min_sum_beta_with_the_report_targets_on_the_approximate_optimizer(tmp_p
     assert result["cycles"] == len(result["history"]) >= 2
 
 
+def test_ks_switches_its_draw_down_factor_on_the_approximate_optimizer(tmp_path):
+    """K-S on SAODriver with seed 001 study C's two factors (switch_rho_when_feasible: 250 until a
+    cycle starts feasible, 500 from the next): the start (0.9, 0) violates x + y >= 0.5, so the
+    first cycle runs at 250; once a cycle has started feasible every later one runs at 500; the
+    optimum lies on the front."""
+    result = run_formulation(setup(lambda: SAODriver(approximation="linear", maxiter=40, move_limit=0.3)),
+                             "ks", tmp_path / "ks.sql", START, rho=switch_rho_when_feasible(250.0, 500.0))
+    rhos = result["rho_per_cycle"]
+    assert rhos[0] == 250.0 and rhos[-1] == 500.0
+    assert rhos == sorted(rhos)                       # no switching back
+    f1, f2 = result["objectives"]["f1"], result["objectives"]["f2"]
+    assert f2 == pytest.approx(front_f2(f1), abs=2e-2)
+
+
 def test_the_front_points_hold_their_levels(tmp_path):
     front = run_front(setup(slsqp), tmp_path / "front.sql", START, [0.3, 0.6])
     for point, level in zip(front["points"], (0.3, 0.6)):
@@ -100,5 +114,17 @@ def test_implied_targets_and_bad_input(tmp_path):
 
 
 def test_implied_targets_refuse_non_positive_references():
-    with pytest.raises(ValueError, match="must be positive .* \\['m'\\] are not"):
+    with pytest.raises(ValueError, match="must be positive; \\['m'\\] are not"):
         implied_targets({"f": 1.0, "m": -2.0}, {"f": -5.0, "m": -5.0}, {"f": 0.1, "m": 0.1})
+    with pytest.raises(ValueError, match="maximized objectives \\['eta'\\] are not in the reference"):
+        implied_targets({"f": 1.0}, {"f": 5.0}, {"f": 0.1}, maximized=("eta",))
+
+
+def test_implied_targets_of_maximized_objectives_fall_short_by_beta():
+    """A maximized optimum is beta below its target, F = F~ (1 - beta): seed 001 study C's Min
+    Sum-beta FOM 0.853 with beta 0.006 implies F~ = 0.853/0.994 = 0.8581 on the report's reference
+    0.662 (+28.85 %); and the formulation's deviation there is exactly beta."""
+    change = 100.0 * (0.853 / 0.662 - 1.0)
+    target = implied_targets({"FOM": 0.662}, {"FOM": change}, {"FOM": 0.006}, maximized=("FOM",))["FOM"]
+    assert target == pytest.approx(0.853 / 0.994)
+    assert (target - 0.853) / target == pytest.approx(0.006)

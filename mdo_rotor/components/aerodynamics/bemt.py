@@ -185,9 +185,17 @@ def zero_flow_annuli(phi) -> int:
     return int(np.count_nonzero(np.abs(np.real(phi)) < 1e-12))
 
 
-def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound, options, iterations: int = 80):
-    """Inflow angle of every annulus by bisection on [0, pi/2] (or (pi/2, pi) inboard of the
-    radius where Omega r = V, if the residual keeps its sign below 90 deg), polished by Newton steps.
+def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound, options, iterations: int = 40,
+                 scan_points: int = 24):
+    """Inflow angle of every annulus by bisection, polished by Newton steps. The bracket is the
+    last sign change of the residual on ``scan_points`` angles over [0, pi/2] (or (pi/2, pi)
+    inboard of the radius where Omega r = V, if the residual keeps its sign below 90 deg).
+
+    Past stall, where the lift falls with the angle of attack, an annulus can have several
+    momentum solutions; the largest inflow angle is the least stalled (alpha = pitch - phi), the
+    attached-flow solution wherever one exists. Always taking it makes the solution a function of
+    the blade's state rather than of the bisection's path, so the rotor's loads change
+    continuously until the attached solution disappears.
 
     Raises
     ------
@@ -198,10 +206,16 @@ def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound,
     # The root lies below 90 deg, except inboard of a propeller in fast axial flight (Omega r < V),
     # where the momentum swirl can exceed Omega r and put it just above: there momentum theory
     # has little meaning, but the loads are small and the solution continuous.
-    low = np.zeros(geometry.r.shape)
-    high = np.full(geometry.r.shape, np.pi / 2.0)
-    r_low, r_high = residual(geometry, low, *args), residual(geometry, high, *args)
-    upper = (np.sign(r_low) == np.sign(r_high)) & (rotor_speed * geometry.r < axial_speed)
+    grid = np.linspace(0.0, np.pi / 2.0, scan_points + 1)
+    values = np.array([residual(geometry, np.full(geometry.r.shape, angle), *args) for angle in grid])
+    found = np.sign(values[0]) != np.sign(values[-1])
+    crossing = np.sign(values[:-1]) != np.sign(values[1:])                          # (scan, annuli)
+    last = np.where(found, scan_points - 1 - np.argmax(crossing[::-1], axis=0), 0)
+    columns = np.arange(geometry.r.size)
+    low, high = np.where(found, grid[last], 0.0), np.where(found, grid[last + 1], np.pi / 2.0)
+    r_low, r_high = np.where(found, values[last, columns], values[0]), np.where(found, values[last + 1, columns],
+                                                                                 values[-1])
+    upper = ~found & (rotor_speed * geometry.r < axial_speed)
     if np.any(upper) and not options["small_angle"]:
         far = np.full(geometry.r.shape, np.pi - 1e-7)
         r_far = residual(geometry, far, *args)
@@ -223,4 +237,5 @@ def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound,
         step = 1e-30
         slope = np.imag(residual(geometry, phi + 1j * step, *args)) / step
         phi = phi - residual(geometry, phi, *args) / slope
-    return phi
+    # an annulus without mass flow (zero pitch in hover) has its root at phi = 0 exactly
+    return np.where(values[0] == 0.0, 0.0, phi)

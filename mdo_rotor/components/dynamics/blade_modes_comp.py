@@ -122,11 +122,14 @@ class BladeModesComp(om.ExplicitComponent):
         return replace(self.mesh, theta=self.twist_map @ inputs["twist"] + self.options["collective"])
 
     def _reference_modes(self):
-        """Shapes (dof, modes), mass matrix and types of the rotor file's blade at its speed."""
+        """Shapes (dof, modes), mass matrix and types of the rotor file's blade at its speed (a
+        swept blade's sections about the pitch axis, as the analyses place them)."""
         from ..structures.blade_properties_comp import file_element_properties
+        from ..structures.swept_sections import about_pitch_axis, element_offsets
 
         rotor = self.options["rotor"]
         reference = file_element_properties(rotor, self.options["num_elements"], PROPERTY_NAMES)
+        reference.update(about_pitch_axis(reference, element_offsets(rotor, self.mesh.midpoints / rotor.radius)))
         reference["rotor_speed"] = np.array([rotor.rotor_speed])
         if self.twist_map is not None:
             reference["twist"] = np.asarray(rotor.twist(self.options["twist_stations"]), dtype=float)
