@@ -10,21 +10,28 @@ sources:
     sections: lift slope about 0.11/deg, low drag bucket cd about 0.005)"
 assumptions:
   lift_slope: "6.0/rad for a NACA 64-series section"
-  cd0: "0.007, allowing for roughness outside the laminar drag bucket"
+  cd0: "0.0140, calibrated with the drag-divergence Mach number to the reference blade's hover
+    figure of merit 0.662 at C_P/sigma = 0.0131 and cruise efficiency 0.647 (study C's Table 5;
+    studies/chattopadhyay_study_c/calibration.py): twice a smooth 64-series section's 0.007,
+    which with these polars gives FOM 0.69"
   cd2: "quadratic drag rise below stall"
-  stall_angle: "static stall near 12 deg"
+  stall_angle: "15 deg, the static stall of a NACA 64-series section at a rotor's Reynolds
+    numbers (Abbott & von Doenhoff: about 14-16 deg)"
   max_drag: "flat-plate normal drag of a 2-D section"
-  drag_divergence_mach: "0.80 for the thin outboard sections (about 9 % thick) that dominate the
-    high-speed cruise power; the sweep correction of the aerodynamics uses the normal Mach number"
+  drag_divergence_mach: "0.6463, calibrated with cd0 to the reference's cruise efficiency 0.647
+    (study C's Table 5): a 9 %-thick 64-series section diverges near 0.78, with which the
+    reference's 400-kt efficiency would be 0.88; the report's airfoil tables are not given, and
+    only a drag rise this early loses the efficiency it reports. The sweep correction of the
+    aerodynamics uses the normal Mach number, so sweeping the tip recovers it"
   thickness_ratio: "outboard (tip-region) thickness of the XV-15 blade"
 type: analytic
 thickness_ratio: 0.09
 lift_slope: 6.0
 zero_lift_angle: 0.0
-cd0: 0.007
+cd0: 0.0140
 cd2: 0.30
 cm0: 0.0
-stall_angle: {value: 12.0, units: deg}
+stall_angle: {value: 15.0, units: deg}
 max_drag: 2.0
 compressibility: prandtl_glauert
-drag_divergence_mach: 0.80
+drag_divergence_mach: 0.6463

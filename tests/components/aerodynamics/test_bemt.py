@@ -1,5 +1,6 @@
 """Blade-element momentum theory against momentum theory and the seed 001 identities."""
 
+import dataclasses
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -58,8 +59,12 @@ def test_full_angle_bemt_approaches_the_classical_form_at_low_inflow():
 
 def test_tip_loss_and_propeller_efficiency_bound():
     """Prandtl's tip loss lowers thrust; in axial flight the efficiency stays below the ideal
-    actuator-disk (Froude) value 2/(1 + sqrt(1 + T/(q A)))."""
+    actuator-disk (Froude) value 2/(1 + sqrt(1 + T/(q A))). The proprotor with a smooth section
+    (drag divergence at M = 0.80, cd0 = 0.007) in place of study C's calibrated one, whose early
+    drag rise costs a third of the power at 400 kt."""
     rotor = load("chattopadhyay_proprotor")
+    smooth = dataclasses.replace(rotor.airfoils[0].airfoil, drag_divergence_mach=0.80, cd0=0.007)
+    rotor = dataclasses.replace(rotor, airfoils=(dataclasses.replace(rotor.airfoils[0], airfoil=smooth),))
     geometry = bemt.geometry_of(rotor, 40)
     cruise = load("chattopadhyay_proprotor_cruise")
     speed = 375 * 2 * np.pi / 60
