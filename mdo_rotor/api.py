@@ -73,11 +73,11 @@ from .study.coded_doe import coded_surfaces, fit_coded_surfaces, optimize_on_fit
 from .study.cases import failure_message, read_recorded_cases, run_analysis, run_recorded_doe, surface_summary
 from .study.comparison import (Comparison, comparison_table, markdown_table, methods_beside_published, nondecreasing,
                                number, paired_cells, printed_agreement, trend_agreement)
-from .study.report import Figure, Section, Table, render_markdown
-from .study.figures import (convergence_plot, design_histories, figure_file, grouped_bars, objective_histories,
-                            surface_slice, write_n2)
+from .study.report import Figure, Section, Table, render_markdown, run_preamble
+from .study.figures import (convergence_plot, design_histories, draw_figures, figure_file, grouped_bars,
+                            objective_histories, surface_slice, write_n2)
 from .study.design_space import CodedDesignSpace, percent_change
-from .study.output import StudyOutput, Timings, json_ready, study_arguments, study_output
+from .study.output import StudyOutput, Timings, finish_with_figures, json_ready, study_arguments, study_output
 from .study.printed_optimum import changes_from_intercepts, reoptimize_printed_surfaces
 from .study.published import read_published
 from .study.multiobjective_runs import (FORMULATIONS, MultiobjectiveSetup, implied_targets, run_formulation,
@@ -96,9 +96,11 @@ __all__ = [
     "choice", "choices", "count", "fraction", "named_values", "positive", "with_overrides",
     "coded_surfaces", "fit_coded_surfaces", "optimize_on_fit", "run_coded_doe", "reoptimize_printed_surfaces",
     "changes_from_intercepts",
-    "Figure", "Section", "Table", "render_markdown", "nondecreasing", "paired_cells", "trend_agreement",
+    "Figure", "Section", "Table", "render_markdown", "run_preamble", "draw_figures", "finish_with_figures",
+    "nondecreasing", "paired_cells", "trend_agreement",
     "methods_beside_published",
-    "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep", "switch_rho_when_feasible",
+    "hub_load_amplitudes", "mode_table", "modes_of_kind", "epsilon_constraint", "run_epsilon_sweep",
+    "switch_rho_when_feasible",
     "BLADE_LOAD_TABLES", "blade_load_selections",
     "add_selected_outputs", "constraint_margins", "recorded_cycles",
     "FORMULATIONS", "MultiobjectiveSetup", "implied_targets", "run_formulation", "run_front",

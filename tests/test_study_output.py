@@ -65,3 +65,34 @@ def test_complete_writes_the_report_beside_the_results(tmp_path):
         output.complete({"x": 1}, report="# A report\n")
     assert (tmp_path / "out" / "report.md").read_text() == "# A report\n"
     assert json.loads((tmp_path / "out" / "results.json").read_text())["status"] == "complete"
+
+
+def test_finish_with_figures_draws_writes_the_n2_and_completes(tmp_path):
+    """The end of a run: the figures drawn into the folder and named in the results, the N2 page
+    of the given problem, the step "plots and N2" and the total timed, the report written from the
+    JSON-ready results, then the results with status complete."""
+    import openmdao.api as om
+
+    from mdo_rotor.api import Timings, draw_figures, finish_with_figures, run_preamble
+
+    def problem():
+        built = om.Problem(reports=False)
+        built.model.add_subsystem("double", om.ExecComp("y = 2 * x"))
+        return built
+
+    def make_plots(results, out):
+        return draw_figures(results, out, {"a.png": lambda r, path: path.write_bytes(b"png")})
+
+    seconds = Timings()
+    with study_output(tmp_path / "out") as output:
+        results = {"quick": True}
+        text = finish_with_figures(output, results, seconds, make_plots=make_plots, n2_problem=problem,
+                                   n2_title="demo", markdown=lambda r: "\n".join(run_preamble(r, quick="small")))
+    out = tmp_path / "out"
+    assert (out / "a.png").read_bytes() == b"png" and (out / "n2.html").stat().st_size > 0
+    written = json.loads((out / "results.json").read_text())
+    assert written["status"] == "complete" and written["figures"] == ["a.png"]
+    assert set(written["seconds"]) == {"plots and N2", "total"}
+    assert text == (out / "report.md").read_text()
+    assert text.startswith("Run: quick (small); plots and N2 ")
+    assert text.endswith("Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, `a.png`.")

@@ -207,15 +207,15 @@ class SAODriver(DriverCore):
         if self._composite_names:
             names = [next(iter(self._objs)), *self._cons]
             problem = self._problem()
-            raw = problem.compute_totals(of=names + list(self._composite_names), wrt=self._dv_names,
-                                         return_format="dict", driver_scaling=False)
+            raw = problem.compute_totals(of=list(dict.fromkeys(names + list(self._composite_names))),
+                                         wrt=self._dv_names, return_format="dict", driver_scaling=False)
 
-            def block(name):
-                rows = np.hstack([np.atleast_2d(raw[name][dv]) for dv in self._dv_names]) / self._dv_slope[None, :]
-                if name in self._composite_names:
-                    return rows
-                meta = self._responses[name]
-                slope, _ = affine(meta, rows.shape[0])
+            def unscaled(name):                 # model units per driver-scaled design variable
+                return np.hstack([np.atleast_2d(raw[name][dv]) for dv in self._dv_names]) / self._dv_slope[None, :]
+
+            def block(name):                    # a driver response: its own units and scaling
+                rows = unscaled(name)
+                slope, _ = affine(self._responses[name], rows.shape[0])
                 return slope[:, None] * rows
         else:
             totals = self._compute_totals(return_format="dict", driver_scaling=True)
@@ -229,7 +229,7 @@ class SAODriver(DriverCore):
         grad_rows = self._row_sign[:, None] * grad_con[self._row_index]
         grad_responses = None
         if self._composite_names:
-            grad_responses = np.vstack([block(name) for name in self._composite_names])
+            grad_responses = np.vstack([unscaled(name) for name in self._composite_names])
             if grad_responses.shape != (self._model_at.responses.size, n):
                 raise RuntimeError(f"{self.msginfo}: the derivatives of the composite responses "
                                    f"{self._composite_names} have shape {grad_responses.shape}; their values have "

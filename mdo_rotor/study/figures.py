@@ -93,6 +93,14 @@ def surface_slice(surface, centre, i: int, j: int, bound: float, num: int = 61):
     return X, Y, np.array([float(surface(p)) for p in points]).reshape(X.shape)
 
 
+def draw_figures(results: dict, out, drawers: dict) -> list:
+    """Each ``drawers`` entry ``{file name: draw(results, path)}`` drawn into the folder ``out``;
+    returns the file names, for the results and the report."""
+    for name, draw in drawers.items():
+        draw(results, Path(out) / name)
+    return list(drawers)
+
+
 def write_n2(problem: om.Problem, path, title: str | None = None) -> Path:
     """The N2 diagram of the set-up ``problem`` as a self-contained HTML page at ``path``."""
     problem.final_setup()

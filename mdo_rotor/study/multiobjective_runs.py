@@ -125,8 +125,9 @@ def _formulation_problem(setup: MultiobjectiveSetup, method: str, recorder_path:
 
 @dataclass(frozen=True)
 class CycleStart:
-    """A K-S cycle's start as a draw-down schedule sees it (the largest normalised constraint
-    there, before the cycle's normalisation), like :class:`~mdo_rotor.api.KSCycle`."""
+    """A K-S cycle's start as a draw-down schedule sees it: the largest normalised constraint
+    there, which is the previous cycle's end (what :class:`~mdo_rotor.api.KSCycle` holds under
+    :func:`~mdo_rotor.api.run_ks_cycles`)."""
     max_constraint: float
 
 
@@ -140,10 +141,11 @@ def _ks_cycle_start(formulation, rho):
 
     def begin(problem):
         starts.append(CycleStart(float(formulation.max_constraint(problem))))
-        formulation.update_normalisation(problem, rho=rho(len(starts) - 1, starts[:-1]))
-        formulation.rho_history.append(formulation.rho)
+        # the ends of the cycles before this one: the starts after the first
+        formulation.update_normalisation(problem, rho=rho(len(starts) - 1, starts[1:]))
+        schedule.append((formulation.rho, starts[-1].max_constraint))
 
-    formulation.rho_history = []
+    schedule = formulation.schedule = []
     return begin
 
 
@@ -167,7 +169,8 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
     ``values`` (``describe``), ``cycles`` and ``history`` (every recorded cycle, each with its
     objectives and design), ``analyses`` (exact analyses recorded), ``seconds``, for the global
     criterion ``ideal`` (the single-objective optima) and ``ideal_success``, and for K-S with a
-    schedule on the sequential approximate optimizer ``rho_per_cycle``."""
+    schedule on the sequential approximate optimizer ``rho_per_cycle`` and
+    ``max_constraint_per_cycle`` (the largest normalised constraint at each cycle's start)."""
     method = choice(method, FORMULATIONS, "method", "formulation")
     path = Path(recorder_path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -184,8 +187,9 @@ def run_formulation(setup: MultiobjectiveSetup, method: str, recorder_path, refe
         extra = {"ks_cycles": len(cycles.history), "ks_message": cycles.message}
     else:
         success = bool(problem.run_driver().success)
-        if getattr(formulation, "rho_history", None) is not None:
-            extra = {"rho_per_cycle": list(formulation.rho_history)}
+        if getattr(formulation, "schedule", None) is not None:
+            extra = {"rho_per_cycle": [rho for rho, _ in formulation.schedule],
+                     "max_constraint_per_cycle": [start for _, start in formulation.schedule]}
     problem.run_model()
     seconds = time.perf_counter() - started
     values = formulation.objective_values(problem)

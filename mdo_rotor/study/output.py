@@ -152,6 +152,26 @@ class Timings(dict):
             return function(*args, **kwargs)
 
 
+def finish_with_figures(output: StudyOutput, results: dict, seconds: Timings, *, make_plots, n2_problem, n2_title: str,
+                        markdown) -> str:
+    """The end of a study run: its figures (``make_plots(results, folder)``, their names in
+    ``results["figures"]``) and the N2 diagram of ``n2_problem()`` (a problem not yet set up),
+    timed as "plots and N2"; the total time; then the report ``markdown(results)`` and the
+    complete results written (:meth:`StudyOutput.complete`). Returns the report."""
+    from .figures import write_n2
+
+    with seconds.timing("plots and N2"):
+        results["figures"] = make_plots(results, output.folder)
+        problem = n2_problem()
+        problem.setup()
+        write_n2(problem, output.folder / "n2.html", title=n2_title)
+    seconds.total()
+    results["seconds"] = seconds
+    text = markdown(json_ready(results))
+    output.complete(results, report=text)
+    return text
+
+
 def study_output(folder: Path) -> StudyOutput:
     """Open ``folder`` for a study run; see the module docstring."""
     return StudyOutput(folder)

@@ -51,6 +51,16 @@ def _block_markdown(block) -> list:
                     f"got {type(block).__name__}")
 
 
+def run_preamble(results: dict, files=("`<method>_cases.sql` (every cycle and analysis)", "`n2.html`"),
+                 quick: str = "coarser rotor model, fewer cycles") -> tuple:
+    """The two opening paragraphs of a study's report: the run (quick or full, with ``quick``'s
+    description) and its step times from ``results["seconds"]``, then its files
+    (``results.json``, ``files``, and the figures of ``results["figures"]``)."""
+    run = f"quick ({quick})" if results["quick"] else "full"
+    return (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
+            "Files: " + ", ".join(["`results.json`", *files, *(f"`{name}`" for name in results["figures"])]) + ".")
+
+
 def render_markdown(title: str, sections, preamble=()) -> str:
     """The Markdown text of a report: ``# title``, the ``preamble`` paragraphs, then each
     :class:`Section` as a ``##`` heading and its blocks, one blank line between blocks."""

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import design_histories, figure_file, load, objective_histories
+from mdo_rotor.api import design_histories, draw_figures, figure_file, load, objective_histories
 
 from . import analysis
 from .paper import METHODS
@@ -85,6 +85,4 @@ def make_plots(results: dict, out: Path) -> list:
     """The figures into ``out``; returns their file names."""
     files = {"objective_histories.png": f_histories, "design_histories.png": design_variable_histories,
              "spanwise_properties.png": spanwise_properties, "pareto_front.png": pareto_front}
-    for name, draw in files.items():
-        draw(results, Path(out) / name)
-    return list(files)
+    return draw_figures(results, out, files)

@@ -3,7 +3,7 @@ beside ours (ours, report, difference, reason), from the study's results (``run.
 
 from __future__ import annotations
 
-from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown
+from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown, run_preamble
 from mdo_rotor.api import number as _f
 
 from . import analysis
@@ -118,10 +118,7 @@ def front(results: dict) -> Section:
 
 
 def markdown(results: dict) -> str:
-    run = "quick (coarser rotor model, fewer cycles)" if results["quick"] else "full"
-    preamble = (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
-                "Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, "
-                + ", ".join(f"`{name}`" for name in results["figures"]) + ".")
+    preamble = run_preamble(results)
     sections = (summary, reference, constraints_table, design_table, front)
     return render_markdown("Chattopadhyay & McCarthy, study A: multiobjective blade design, reproduced",
                            [section(results) for section in sections], preamble)

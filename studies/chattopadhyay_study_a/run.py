@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import warnings
 
-from mdo_rotor.api import Timings, json_ready, study_arguments, study_output, write_n2
+from mdo_rotor.api import Timings, finish_with_figures, study_arguments, study_output
 
 from . import DEFAULT_OUT, analysis, formulations, plots, report
 from .paper import METHODS
@@ -31,15 +31,10 @@ def main(argv=None) -> dict:
                    "methods": methods}
         results["pareto_front"] = output.partial["pareto_front"] = seconds.measure(
             "pareto front", formulations.run_pareto_front, args.quick, out, reference)
-        with seconds.timing("plots and N2"):
-            results["figures"] = plots.make_plots(results, out)
-            problem = analysis.build_problem(args.quick, reference["calibration"]["nonstructural_mass"])
-            problem.setup()
-            write_n2(problem, out / "n2.html", title="Chattopadhyay & McCarthy, study A: the analysis")
-        seconds.total()
-        results["seconds"] = seconds
-        text = report.markdown(json_ready(results))
-        output.complete(results, report=text)
+        text = finish_with_figures(
+            output, results, seconds, make_plots=plots.make_plots, markdown=report.markdown,
+            n2_problem=lambda: analysis.build_problem(args.quick, reference["calibration"]["nonstructural_mass"]),
+            n2_title="Chattopadhyay & McCarthy, study A: the analysis")
     print(text)
     return results
 

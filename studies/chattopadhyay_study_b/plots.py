@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import design_histories, figure_file, objective_histories
+from mdo_rotor.api import design_histories, draw_figures, figure_file, objective_histories
 
 from . import analysis
 from .paper import METHODS
@@ -65,6 +65,4 @@ def stiffness_and_offsets(results: dict, path: Path) -> None:
 def make_plots(results: dict, out: Path) -> list:
     files = {"objective_histories.png": f_z_m_z_histories, "design_histories.png": design_variable_histories,
              "planform_and_masses.png": planform_and_masses, "stiffness_and_offsets.png": stiffness_and_offsets}
-    for name, draw in files.items():
-        draw(results, Path(out) / name)
-    return list(files)
+    return draw_figures(results, out, files)

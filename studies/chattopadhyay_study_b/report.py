@@ -3,7 +3,7 @@ report, difference, reason), from the study's results (``run.py``)."""
 
 from __future__ import annotations
 
-from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown
+from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown, run_preamble
 
 from .paper import METHODS, PUBLISHED, TABLE_3, TABLE_4
 
@@ -64,9 +64,6 @@ def tables(results: dict) -> list:
 
 
 def markdown(results: dict) -> str:
-    run = "quick (coarser rotor model, fewer cycles)" if results["quick"] else "full"
-    preamble = (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
-                "Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, "
-                + ", ".join(f"`{name}`" for name in results["figures"]) + ".")
+    preamble = run_preamble(results)
     return render_markdown("Chattopadhyay & McCarthy, study B: the integrated two-cell blade, reproduced",
                            [summary(results), *tables(results)], preamble)

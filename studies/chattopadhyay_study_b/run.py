@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import warnings
 
-from mdo_rotor.api import Timings, json_ready, study_arguments, study_output, write_n2
+from mdo_rotor.api import Timings, finish_with_figures, study_arguments, study_output
 
 from . import DEFAULT_OUT, analysis, formulations, plots, report
 from .paper import METHODS
@@ -27,15 +27,9 @@ def main(argv=None) -> dict:
             methods[method] = seconds.measure(method, formulations.run_method, method, args.quick, out, reference)
         results = {"quick": args.quick, "discretisation": analysis.grid(args.quick), "reference": reference,
                    "methods": methods}
-        with seconds.timing("plots and N2"):
-            results["figures"] = plots.make_plots(results, out)
-            problem = analysis.build_problem(args.quick)
-            problem.setup()
-            write_n2(problem, out / "n2.html", title="Chattopadhyay & McCarthy, study B: the analysis")
-        seconds.total()
-        results["seconds"] = seconds
-        text = report.markdown(json_ready(results))
-        output.complete(results, report=text)
+        text = finish_with_figures(output, results, seconds, make_plots=plots.make_plots, markdown=report.markdown,
+                                   n2_problem=lambda: analysis.build_problem(args.quick),
+                                   n2_title="Chattopadhyay & McCarthy, study B: the analysis")
     print(text)
     return results
 

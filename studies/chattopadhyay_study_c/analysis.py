@@ -21,13 +21,15 @@ from .paper import TABLE_6
 
 ROTOR, SECTION = "chattopadhyay_proprotor", "chattopadhyay_proprotor_box"
 HOVER, CRUISE = "chattopadhyay_proprotor_hover", "chattopadhyay_proprotor_cruise"
-FT, LBM, INCH, KNOT = 0.3048, 0.45359237, 0.0254, 0.514444
 HOVER_RPM, CRUISE_RPM = 570.0, 375.0
 HOVER_CP_SIGMA, CRUISE_CT_SIGMA = 0.0131, 0.08
 NUM_SEGMENTS = 10                                    # NSEG
-# CAMRAD/JA's cruise stability: "three bending degrees of freedom and one torsional"
-MODE_COUNTS = {"flap": 2, "lag": 1, "torsion": 1}
-BENDING = ("flap", "flap", "lag")                    # the modes whose hover frequency is constrained (f_1)
+# The cruise stability's modal basis: the six lowest modes. The report's CAMRAD/JA analysis had
+# "three bending degrees of freedom and one torsional"; the reference's four lowest cruise modes
+# are all bending (its first torsion is the sixth), and once the sections are swept the lowest
+# modes couple flap with the pitching of the offset sections, so the basis is taken by frequency,
+# not by type. The hover f_1 is the lowest of the four lowest modes (any type).
+CRUISE_MODES, HOVER_MODES = 6, 4
 SOLIDITY_ANNULI = 40
 UNSTEADY = True                      # attached-flow lag states in the stability (the stability command's default)
 DISCRETISATIONS = {"full": {"num_radial": 20, "num_elements": 12, "num_azimuth": 12, "bemt_annuli": 40},
@@ -76,8 +78,8 @@ def build_problem(quick: bool, name: str = "chattopadhyay_c", rotor=None, sectio
     """The two-point model, not yet set up. Top-level outputs: ``design.*`` (the design
     variables, units of :data:`DESIGN_UNITS`), ``geometry.solidity`` (Eq. 8 with r_0 = 0.0365R),
     and ``responses.figure_of_merit``, ``.propulsive_efficiency``, ``.weight`` (lbm),
-    ``.bending_frequencies`` (per rev, hover: flap 1, flap 2, lag 1), ``.first_frequency`` (their
-    minimum), ``.cruise_real_parts`` (1/s, the four cruise modes), ``.hover_CT_sigma`` (with the
+    ``.hover_frequencies`` (per rev, the four lowest hover modes, ascending: f_1 is the first),
+    ``.cruise_real_parts`` (1/s, the six lowest cruise modes), ``.tip_chord`` (m), ``.hover_CT_sigma`` (with the
     design's solidity), and ``geometry.end_chords.chord`` (m, at the root cutout and the tip).
     ``rotor`` and ``section`` replace the built-in definitions (the calibration's trial blades)."""
     rotor = load(ROTOR) if rotor is None else rotor
@@ -114,13 +116,13 @@ def build_problem(quick: bool, name: str = "chattopadhyay_c", rotor=None, sectio
     hover.add_subsystem("performance", RotorPerformanceGroup(rotor=rotor, trim_to="power", num_radial=g["bemt_annuli"],
                                                              planform=_planform(rotor)))
     hover.add_subsystem("modes", BladeModesGroup(rotor=rotor, num_radial=g["num_radial"],
-                                                 num_elements=g["num_elements"], mode_counts=MODE_COUNTS,
-                                                 collective=float(HOVER_COLLECTIVE), track_modes=True,
+                                                 num_elements=g["num_elements"], num_modes=HOVER_MODES,
+                                                 collective=float(HOVER_COLLECTIVE),
                                                  planform=_planform(rotor), structure=_structure(rotor, section)))
     points.add_subsystem("cruise", TrimmedRotorGroup(
         rotor=rotor, trim={"collective": "thrust"}, inflow="uniform", stability=True, unsteady=UNSTEADY,
-        mode_counts=MODE_COUNTS, num_radial=g["num_radial"], num_elements=g["num_elements"],
-        num_azimuth=g["num_azimuth"], vibratory=False, structural_collective=float(CRUISE_COLLECTIVE), track_modes=True,
+        num_modes=CRUISE_MODES, num_radial=g["num_radial"], num_elements=g["num_elements"],
+        num_azimuth=g["num_azimuth"], vibratory=False, structural_collective=float(CRUISE_COLLECTIVE),
         planform=_planform(rotor), structure=_structure(rotor, section)))
 
     planform_inputs = ["points.hover.performance", "points.hover.modes", "points.cruise"]
@@ -135,16 +137,15 @@ def build_problem(quick: bool, name: str = "chattopadhyay_c", rotor=None, sectio
     model.connect("geometry.power_target", "points.hover.performance.power_target")
     model.connect("geometry.thrust_target", "points.cruise.thrust_target")
 
-    n_bending = len(BENDING)
     model.add_subsystem("responses", om.ExecComp(
         ["propulsive_efficiency = thrust * speed / shaft_power", "figure_of_merit = fom",
-         "weight = blade_mass", "bending_frequencies = frequencies[:3]",
+         "weight = blade_mass", "hover_frequencies = frequencies",
          "cruise_real_parts = real_part_per_rev * rotor_speed",
          "hover_CT_sigma = CT / solidity", "tip_chord = tip"],
         thrust={"units": "N"}, shaft_power={"units": "W"}, speed={"units": "m/s", "val": load(CRUISE).speed},
-        blade_mass={"units": "lbm"}, weight={"units": "lbm"}, frequencies={"shape": 4},
-        bending_frequencies={"shape": n_bending}, real_part_per_rev={"shape": 4},
-        cruise_real_parts={"shape": 4, "units": "1/s"},
+        blade_mass={"units": "lbm"}, weight={"units": "lbm"}, frequencies={"shape": HOVER_MODES},
+        hover_frequencies={"shape": HOVER_MODES}, real_part_per_rev={"shape": CRUISE_MODES},
+        cruise_real_parts={"shape": CRUISE_MODES, "units": "1/s"},
         rotor_speed={"units": "rad/s", "val": CRUISE_RPM * np.pi / 30}, CT={"val": 0.01}, solidity={"val": 0.1},
         tip={"units": "m"}, tip_chord={"units": "m"}))
     model.connect("geometry.end_chords.chord", "responses.tip", src_indices=[1])
@@ -156,8 +157,6 @@ def build_problem(quick: bool, name: str = "chattopadhyay_c", rotor=None, sectio
     model.connect("points.cruise.blade_mass", "responses.blade_mass")
     model.connect("points.hover.modes.frequencies_per_rev", "responses.frequencies")
     model.connect("points.cruise.real_part_per_rev", "responses.real_part_per_rev")
-    model.add_subsystem("first_frequency", om.KSComp(width=n_bending, minimum=True, rho=200.0))
-    model.connect("responses.bending_frequencies", "first_frequency.g")
     return problem
 
 
@@ -184,24 +183,24 @@ def set_design(problem: om.Problem, design: dict) -> None:
 
 def report_values(problem: om.Problem) -> dict:
     """The model's current point in the report's units: Table 5's rows (FOM, eta, W lb, f_1 per
-    rev, the cruise real parts 1/s, c_e ft, sigma, the hover C_T/sigma), with the hover bending
-    frequencies and the cruise roots per mode (per rev, in the order flap 1, flap 2, lag 1,
-    torsion 1), the trimmed collectives (deg at r = 0 over the twist), the cruise thrust and power,
-    the section stiffnesses per element (lb ft^2, about the section's principal axes) and the
-    design in Table 6's units."""
+    rev, the cruise real parts 1/s, c_e ft, sigma, the hover C_T/sigma), with the hover modes and
+    the cruise roots per mode (per rev, each with its dominant motion), the trimmed collectives
+    (deg at r = 0 over the twist), the cruise thrust and power, the section stiffnesses per
+    element (lb ft^2, about the section's principal axes) and the design in Table 6's units."""
     def value(name, units=None):
         return problem.get_val(name, units=units).ravel().tolist()
 
-    frequencies = value("responses.bending_frequencies")
+    frequencies = value("responses.hover_frequencies")
+    hover_types = problem.model.points.hover.modes.mode_types
+    cruise_types = problem.model.points.cruise.mode_types
     return {"figure_of_merit": value("responses.figure_of_merit")[0],
             "propulsive_efficiency": value("responses.propulsive_efficiency")[0],
             "weight_lb": value("responses.weight", "lbm")[0],
-            "first_frequency_per_rev": min(frequencies),
-            "bending_frequencies_per_rev": dict(zip(("flap_1", "flap_2", "lag_1"), frequencies)),
+            "first_frequency_per_rev": frequencies[0],
+            "hover_modes": [{"type": kind, "frequency_per_rev": f} for kind, f in zip(hover_types, frequencies)],
             "cruise_real_parts": value("responses.cruise_real_parts", "1/s"),
             "cruise_modes": [{"type": kind, "real_part_per_rev": re, "frequency_per_rev": im}
-                             for kind, re, im in zip(("flap", "flap", "lag", "torsion"),
-                                                     value("points.cruise.real_part_per_rev"),
+                             for kind, re, im in zip(cruise_types, value("points.cruise.real_part_per_rev"),
                                                      value("points.cruise.frequency_per_rev"))],
             "mean_chord_ft": value("geometry.mean_chord", "ft")[0], "solidity": value("geometry.solidity")[0],
             "hover_CT_sigma": value("responses.hover_CT_sigma")[0],

@@ -58,7 +58,8 @@ def trial_blade(half_width, leading_edge_mass, cd0, drag_divergence_mach, stall_
 
 def reference_figures(rotor=None, section=None, quick=False) -> dict:
     """Table 5's reference figures of a blade (the built-in one by default): W (lb), f_1 (per rev),
-    FOM, eta, the hover C_T/sigma, the cruise real parts (1/s) and the hover bending frequencies."""
+    FOM, eta, the hover C_T/sigma, the cruise real parts (1/s) and the hover frequencies, with
+    the modes' dominant motions."""
     problem = analysis.build_problem(quick, name="chattopadhyay_c_calibration", rotor=rotor, section=section)
     problem.setup()
     analysis.set_flight_conditions(problem)
@@ -68,12 +69,14 @@ def reference_figures(rotor=None, section=None, quick=False) -> dict:
         return problem.get_val(name).tolist()
 
     return {"weight_lb": value("responses.weight")[0],
-            "first_frequency_per_rev": min(value("responses.bending_frequencies")),
+            "first_frequency_per_rev": value("responses.hover_frequencies")[0],
             "figure_of_merit": value("responses.figure_of_merit")[0],
             "propulsive_efficiency": value("responses.propulsive_efficiency")[0],
             "hover_CT_sigma": value("responses.hover_CT_sigma")[0],
             "cruise_real_parts": value("responses.cruise_real_parts"),
-            "bending_frequencies_per_rev": value("responses.bending_frequencies")}
+            "hover_frequencies_per_rev": value("responses.hover_frequencies"),
+            "hover_mode_types": list(problem.model.points.hover.modes.mode_types),
+            "cruise_mode_types": list(problem.model.points.cruise.mode_types)}
 
 
 def calibrate(quick=False, start=(0.10, 5.0, 0.014, 0.65)) -> dict:

@@ -24,10 +24,10 @@ ROOT_BOUND = TABLE_5["alpha_1"]["upper"]                          # alpha_k <= -
 WEIGHT_LIMIT = TABLE_5["weight"]["upper"]                         # W <= 194 lb
 SWEEP_BOUND = float(np.tan(np.radians(15.0)))                     # |eps| <= zeta = tan 15 deg (digest 2.C)
 MIN_TIP_CHORD_FT = 0.3                                            # not in the report: a buildable tip
-# f_1 is the lowest of the hover bending modes (per rev), the cruise roots' real parts are in 1/s
+# f_1 is the lowest hover mode (per rev), the cruise roots' real parts are in 1/s
 OBJECTIVES = (Objective("responses.figure_of_merit", maximize=True),
               Objective("responses.propulsive_efficiency", maximize=True))
-RECORDED = ("responses.weight", "responses.bending_frequencies", "responses.cruise_real_parts",
+RECORDED = ("responses.weight", "responses.hover_frequencies", "responses.cruise_real_parts",
             "responses.hover_CT_sigma", "geometry.solidity", "geometry.mean_chord", "responses.tip_chord")
 
 
@@ -37,11 +37,13 @@ def objective_names() -> dict:
 
 
 def constraints() -> list:
-    """Table 5's constraints, normalized by their bounds (f_1, W) and, for the stability roots whose
-    bound is -0.001 1/s, by 1 1/s (the roots' own scale); and a tip chord of at least 0.3 ft."""
-    return [Constraint("responses.bending_frequencies", lower=FIRST_FREQUENCY, ref=FIRST_FREQUENCY,
-                       size=len(analysis.BENDING)),
-            Constraint("responses.cruise_real_parts", upper=ROOT_BOUND, ref=1.0, size=4, units="1/s"),
+    """Table 5's constraints, normalized by their bounds (f_1: the four lowest hover modes, W) and,
+    for the six cruise roots whose bound is -0.001 1/s, by 1 1/s (the roots' own scale); and a
+    tip chord of at least 0.3 ft."""
+    return [Constraint("responses.hover_frequencies", lower=FIRST_FREQUENCY, ref=FIRST_FREQUENCY,
+                       size=analysis.HOVER_MODES),
+            Constraint("responses.cruise_real_parts", upper=ROOT_BOUND, ref=1.0, size=analysis.CRUISE_MODES,
+                       units="1/s"),
             Constraint("responses.weight", upper=WEIGHT_LIMIT, ref=WEIGHT_LIMIT, units="lbm"),
             Constraint("responses.tip_chord", lower=MIN_TIP_CHORD_FT, ref=MIN_TIP_CHORD_FT, units="ft")]
 

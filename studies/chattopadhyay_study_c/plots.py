@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdo_rotor.api import figure_file, objective_histories
+from mdo_rotor.api import draw_figures, figure_file, objective_histories
 
 from . import analysis
 from .paper import METHODS
@@ -83,6 +83,4 @@ def lifting_line(results: dict, path: Path) -> None:
 def make_plots(results: dict, out: Path) -> list:
     files = {"objective_histories.png": objective_history_plot, "planform_and_masses.png": planform_and_masses,
              "stiffness.png": stiffness, "lifting_line.png": lifting_line}
-    for name, draw in files.items():
-        draw(results, Path(out) / name)
-    return list(files)
+    return draw_figures(results, out, files)

@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown
+from mdo_rotor.api import Comparison, Section, Table, methods_beside_published, render_markdown, run_preamble
 
 from .paper import METHODS, TABLE_5, TABLE_6, TEXT
 
 LABELS = {"min_sum_beta": "Min Sum-beta", "ks": "K-S"}
 OBJECTIVES = {"figure_of_merit": "FOM", "propulsive_efficiency": "eta_ax"}
 REFERENCE_REASON = "calibrated (README): the airfoil's cd0 and drag-divergence Mach number"
+CHANGE_REASONS = {"figure_of_merit": "the solidity's gain alone: our hover C_T/sigma does not rise (below)",
+                  "propulsive_efficiency": "sweep lowers the normal Mach number below the calibrated drag rise"}
 TABLE_5_ROWS = {"figure_of_merit": ("FOM", 3), "propulsive_efficiency": ("eta_ax", 3), "weight": ("W (lb)", 1),
                 "first_frequency": ("f_1 (per rev)", 3),
                 **{f"root_{k}": (f"cruise root {k} real part (1/s), least stable first", 3) for k in range(1, 5)},
@@ -60,8 +62,8 @@ def summary(results: dict) -> Section:
     for method in METHODS:
         changes = results["methods"][method]["objective_change_percent"]
         rows += [Comparison(f"{LABELS[method]}: {OBJECTIVES[name]} change (%)", changes[f"responses.{name}"],
-                            TABLE_5[name] and 100.0 * (TABLE_5[name][method] / TABLE_5[name]["reference"] - 1.0),
-                            "README", digits=1) for name in OBJECTIVES]
+                            100.0 * (TABLE_5[name][method] / TABLE_5[name]["reference"] - 1.0),
+                            CHANGE_REASONS[name], digits=1) for name in OBJECTIVES]
     outcome = "; ".join(f"{LABELS[m]} {results['methods'][m]['cycles']} cycles and {results['methods'][m]['analyses']}"
                         f" analyses, {'converged' if results['methods'][m]['success'] else 'not converged'}"
                         f" ({results['methods'][m]['message']})" for m in METHODS)
@@ -97,7 +99,8 @@ def solidity_share(results: dict) -> Section:
     return Section("Where the FOM gain comes from", Table(["design", "FOM change (%)", "from sqrt(sigma) (%)",
                                                            "from (C_T/sigma)^1.5 (%)"], rows),
                    "At the fixed hover C_P/sigma = 0.0131 the figure of merit is (C_T/sigma)^1.5 sqrt(sigma)/(sqrt(2) "
-                   "C_P/sigma): the two factors multiply to the FOM ratio exactly.")
+                   "C_P/sigma): the two factors multiply to the FOM ratio, exactly for ours and to the rounding of "
+                   "Table 5's three digits for the report's.")
 
 
 def tables(results: dict) -> list:
@@ -114,9 +117,11 @@ def tables(results: dict) -> list:
                                                            TABLE_6, row_title="variable", source="report")
     return [Section("Objectives and constraints (Table 5)", Table(columns, rows),
                     "The report lists six cruise roots of four modes (alpha_1 = alpha_2 and alpha_3 = alpha_4 are the "
-                    "real parts of complex pairs); both sets are given here least stable first, since the report "
-                    "names no modes. Our roots are those of flap 1, flap 2, lag 1 and torsion 1 (per mode in "
-                    "results.json), in 1/s (the report states no units)."),
+                    "real parts of complex pairs); ours are those of the six lowest cruise modes, in 1/s (the report "
+                    "states no units). The four least stable of each are given, least stable first, since the report "
+                    "names no modes; every mode's root and dominant motion is in results.json. f_1 is the lowest "
+                    "hover mode of any kind: the reference's lag mode, the optima's mode that pitches the swept "
+                    "sections about the pitch axis."),
             Section("Design variables (Table 6)", Table(design_columns, design_rows),
                     "The report gives no side bounds except |eps| <= tan 15 deg; ours are in README. The "
                     "leading-edge weights (the report's Fig. 27) are in results.json and the planform figure."),
@@ -124,9 +129,6 @@ def tables(results: dict) -> list:
 
 
 def markdown(results: dict) -> str:
-    run = "quick (coarser rotor model, fewer cycles)" if results["quick"] else "full"
-    preamble = (f"Run: {run}; " + ", ".join(f"{k} {v:.0f} s" for k, v in results["seconds"].items()) + ".",
-                "Files: `results.json`, `<method>_cases.sql` (every cycle and analysis), `n2.html`, "
-                + ", ".join(f"`{name}`" for name in results["figures"]) + ".")
+    preamble = run_preamble(results)
     return render_markdown("Chattopadhyay & McCarthy, study C: the high-speed proprotor, reproduced",
                            [summary(results), *tables(results)], preamble)

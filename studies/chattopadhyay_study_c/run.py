@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import warnings
 
-from mdo_rotor.api import Timings, json_ready, study_arguments, study_output, write_n2
+from mdo_rotor.api import Timings, finish_with_figures, study_arguments, study_output
 
 from . import DEFAULT_OUT, analysis, formulations, plots, report
 from .paper import METHODS
 
-# The results file's names of each method's headline figures (the issue's and the report's rows)
+# The results file's headline figures of each blade (Table 5's rows)
 HEADLINE = ("figure_of_merit", "propulsive_efficiency", "weight_lb", "first_frequency_per_rev", "cruise_real_parts",
             "solidity", "mean_chord_ft", "hover_CT_sigma")
 
@@ -37,15 +37,9 @@ def main(argv=None) -> dict:
             methods[method] = {**headline(result["values"]), **result}
         results = {"quick": args.quick, "discretisation": analysis.grid(args.quick),
                    "reference": output.partial["reference"], "methods": methods}
-        with seconds.timing("plots and N2"):
-            results["figures"] = plots.make_plots(results, out)
-            problem = analysis.build_problem(args.quick)
-            problem.setup()
-            write_n2(problem, out / "n2.html", title="Chattopadhyay & McCarthy, study C: hover and cruise points")
-        seconds.total()
-        results["seconds"] = seconds
-        text = report.markdown(json_ready(results))
-        output.complete(results, report=text)
+        text = finish_with_figures(output, results, seconds, make_plots=plots.make_plots, markdown=report.markdown,
+                                   n2_problem=lambda: analysis.build_problem(args.quick),
+                                   n2_title="Chattopadhyay & McCarthy, study C: hover and cruise points")
     print(text)
     return results
 

@@ -150,15 +150,16 @@ def test_total_derivatives_through_the_trim():
 
 def test_total_derivatives_with_respect_to_the_planform():
     """check_totals of thrust, power, the trimmed collective, the 4/rev hub loads and the vacuum
-    frequencies with respect to the chord, twist and sweep at every aerodynamic station, through
-    the airloads, the inertial loads (twist), the beam (twist) and the trim; a swept, tapered
-    starting planform so no term vanishes."""
+    frequencies with respect to the chord, twist, sweep and quarter-chord offset at every
+    aerodynamic station, through the airloads, the inertial loads (twist), the beam (twist, and the
+    sections' offsets about the pitch axis) and the trim; a swept, tapered starting planform so no
+    term vanishes."""
     rotor = load("murugan2005_rotor")
     problem = om.Problem(reports=False)
     problem.model.add_subsystem("rotor", TrimmedRotorGroup(rotor=rotor, num_azimuth=20, num_radial=4, num_elements=4,
                                                            mode_counts={"flap": 2, "lag": 1, "torsion": 1}),
                                 promotes=["*"])
-    for name in ("chord", "twist", "sweep"):
+    for name in ("chord", "twist", "sweep", "quarter_chord_offset"):
         problem.model.add_design_var(name)
     problem.model.add_objective("power")
     problem.model.add_constraint("thrust", upper=1e6)
@@ -172,6 +173,7 @@ def test_total_derivatives_with_respect_to_the_planform():
     x = np.linspace(0.3, 0.9, 4)
     problem.set_val("chord", rotor.chord(0.75) * (1.2 - 0.4 * x))
     problem.set_val("sweep", np.radians([0.0, 2.0, 5.0, 15.0]))
+    problem.set_val("quarter_chord_offset", rotor.radius * np.array([0.0, 0.005, 0.015, 0.04]))
     problem.set_val("twist", np.radians(4.0 - 10.0 * x + 3.0 * x**2))
     problem.run_model()
     data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)

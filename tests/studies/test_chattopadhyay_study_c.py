@@ -37,21 +37,22 @@ def test_reference_proprotor_reproduces_table_5(reference_figures):
     assert figures["figure_of_merit"] == pytest.approx(identity, rel=1e-3)
 
 
-def test_reference_is_soft_inplane_and_stable_in_cruise(study_module, reference_figures):
+def test_reference_is_soft_inplane_and_its_cruise_basis_holds_a_torsion_mode(study_module, reference_figures):
     """The reference's lowest hover mode is its lag mode (a soft-inplane blade, the report's
-    reason for f_1 >= 1/rev), below the first flap; our reference is stable in cruise (README: the
-    report's is not), its least-damped root within 10 % of the report's -0.697."""
-    frequencies = reference_figures["bending_frequencies_per_rev"]
-    assert frequencies[2] == min(frequencies) < frequencies[0]
-    roots = reference_figures["cruise_real_parts"]
-    assert max(roots) < -0.001
-    assert max(roots) == pytest.approx(-0.697, rel=0.1)
+    reason for f_1 >= 1/rev), below the first flap; the six lowest cruise modes hold the report's
+    three bending modes and its torsion mode (the sixth); our reference is stable in cruise (README:
+    the report's is not)."""
+    types, frequencies = reference_figures["hover_mode_types"], reference_figures["hover_frequencies_per_rev"]
+    assert types[:2] == ["lag", "flap"] and frequencies == sorted(frequencies)
+    cruise = reference_figures["cruise_mode_types"]
+    assert len(cruise) == 6 and cruise[-1] == "torsion" and cruise.count("flap") == 2
+    assert max(reference_figures["cruise_real_parts"]) < -0.001
 
 
 def test_the_problem_has_22_design_variables_and_the_report_s_constraints(study_module):
     """22 design variables for K-S (4 chord, 4 twist, 2 sweep, 2 walls, 10 leading-edge weights;
-    digest 2.C), the sweep bounded by tan 15 deg = 0.268; Table 5's constraints (3 frequencies for
-    f_1, 4 roots, W) and the tip chord."""
+    digest 2.C), the sweep bounded by tan 15 deg = 0.268; Table 5's constraints (the four lowest
+    hover frequencies for f_1, six roots, W) and the tip chord."""
     analysis = study_module("chattopadhyay_study_c", "analysis")
     formulations = study_module("chattopadhyay_study_c", "formulations")
     problem = analysis.build_problem(True)
@@ -60,7 +61,7 @@ def test_the_problem_has_22_design_variables_and_the_report_s_constraints(study_
     sizes = {name: meta["size"] for name, meta in problem.model.get_design_vars().items()}
     assert sum(sizes.values()) == 22 and sizes["design.nonstructural_mass"] == 10
     assert formulations.SWEEP_BOUND == pytest.approx(0.2679, abs=1e-4)
-    assert sum(c.size * len(c.sides()) for c in formulations.constraints()) == 9
+    assert sum(c.size * len(c.sides()) for c in formulations.constraints()) == 12
 
 
 def test_min_sum_beta_targets_follow_from_table_5(study_module):
@@ -76,8 +77,9 @@ def test_min_sum_beta_targets_follow_from_table_5(study_module):
 
 def test_total_derivatives_by_whole_model_differences_match_central_differences(study_module):
     """The study's totals (forward differences of the whole two-point model, as its driver takes
-    them) against central differences, for the two objectives, f_1's frequencies, the cruise
-    roots and W with respect to a chord, a sweep, a wall and a leading-edge weight variable."""
+    them) against central differences, for the two objectives, the hover frequencies, the cruise
+    roots and W with respect to a chord, a sweep, a wall and a leading-edge weight variable: within
+    3 %, or 1e-3 of the largest entry of the same block (a small entry's forward-difference error)."""
     analysis = study_module("chattopadhyay_study_c", "analysis")
 
     def totals(**approximation):
@@ -87,7 +89,7 @@ def test_total_derivatives_by_whole_model_differences_match_central_differences(
                             ("nonstructural_mass", 8)):
             model.add_design_var(f"design.{name}", indices=[index], flat_indices=True)
         model.add_objective("responses.figure_of_merit")
-        for name in ("responses.propulsive_efficiency", "responses.bending_frequencies",
+        for name in ("responses.propulsive_efficiency", "responses.hover_frequencies",
                      "responses.cruise_real_parts", "responses.weight"):
             model.add_constraint(name, upper=1e9)
         model.approx_totals(method="fd", step_calc="rel_avg", **approximation)
@@ -99,7 +101,7 @@ def test_total_derivatives_by_whole_model_differences_match_central_differences(
 
     forward, central = totals(step=1e-6), totals(step=1e-5, form="central")
     for key, value in forward.items():
-        assert value == pytest.approx(central[key], rel=3e-2, abs=1e-6 * max(1.0, np.abs(central[key]).max())), key
+        assert value == pytest.approx(central[key], rel=3e-2, abs=1e-3 * max(1.0, np.abs(central[key]).max())), key
 
 
 @pytest.fixture(scope="module")

@@ -83,14 +83,16 @@ def test_min_sum_beta_with_the_report_targets_on_the_approximate_optimizer(tmp_p
 
 def test_ks_switches_its_draw_down_factor_on_the_approximate_optimizer(tmp_path):
     """K-S on SAODriver with seed 001 study C's two factors (switch_rho_when_feasible: 250 until a
-    cycle starts feasible, 500 from the next): the start (0.9, 0) violates x + y >= 0.5, so the
-    first cycle runs at 250; once a cycle has started feasible every later one runs at 500; the
-    optimum lies on the front."""
+    cycle has ended feasible, 500 from then on; a cycle's end is the next one's start): the first
+    cycle runs at 250 (none has ended), each later one at 500 exactly when a cycle before it
+    ended feasible; the optimum lies on the front."""
     result = run_formulation(setup(lambda: SAODriver(approximation="linear", maxiter=40, move_limit=0.3)),
                              "ks", tmp_path / "ks.sql", START, rho=switch_rho_when_feasible(250.0, 500.0))
-    rhos = result["rho_per_cycle"]
+    rhos, starts = result["rho_per_cycle"], result["max_constraint_per_cycle"]
     assert rhos[0] == 250.0 and rhos[-1] == 500.0
-    assert rhos == sorted(rhos)                       # no switching back
+    for cycle, rho in enumerate(rhos):             # 500 from the first cycle that starts feasible on
+        ended_feasible = any(start <= 0.0 for start in starts[1:cycle + 1])
+        assert rho == (500.0 if ended_feasible else 250.0)
     f1, f2 = result["objectives"]["f1"], result["objectives"]["f2"]
     assert f2 == pytest.approx(front_f2(f1), abs=2e-2)
 

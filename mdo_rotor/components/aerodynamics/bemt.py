@@ -180,8 +180,8 @@ def reversed_swirl_annuli(phi) -> int:
 
 
 def zero_flow_annuli(phi) -> int:
-    """Number of annuli with no flow through them, inflow angle zero to the bisection's
-    resolution (zero thrust in hover; see the module docstring)."""
+    """Number of annuli with no flow through them, inflow angle zero (below 1e-12 rad: zero
+    thrust in hover; see the module docstring)."""
     return int(np.count_nonzero(np.abs(np.real(phi)) < 1e-12))
 
 
@@ -193,9 +193,11 @@ def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound,
 
     Past stall, where the lift falls with the angle of attack, an annulus can have several
     momentum solutions; the largest inflow angle is the least stalled (alpha = pitch - phi), the
-    attached-flow solution wherever one exists. Always taking it makes the solution a function of
-    the blade's state rather than of the bisection's path, so the rotor's loads change
-    continuously until the attached solution disappears.
+    attached-flow solution wherever the scan brackets one. Always taking it makes the solution a
+    function of the blade's state rather than of the bisection's path, so the rotor's loads change
+    continuously until that solution disappears. (Roots closer than one scan step, 3.75 deg, are
+    not told apart; an annulus whose residual has the same sign at 0 and 90 deg has no thrusting
+    solution there, whatever it does in between.)
 
     Raises
     ------
@@ -238,4 +240,4 @@ def solve_inflow(geometry, collective, rotor_speed, axial_speed, speed_of_sound,
         slope = np.imag(residual(geometry, phi + 1j * step, *args)) / step
         phi = phi - residual(geometry, phi, *args) / slope
     # an annulus without mass flow (zero pitch in hover) has its root at phi = 0 exactly
-    return np.where(values[0] == 0.0, 0.0, phi)
+    return np.where((values[0] == 0.0) & (last == 0), 0.0, phi)

@@ -20,10 +20,10 @@ positive down through the disk (inflow plus the blade's own flapping velocity). 
 - circulatory lift ``q c cl(alpha_e, M)`` plus the apparent-mass lift of Theodorsen's theory
   ``pi rho b^2 (h_ddot + U theta_dot + (b/2 - e) theta_ddot)`` (b = c/2, h positive down); drag
   ``q c cd(alpha_e, M)``; quarter-chord moment ``q c^2 (cm(alpha_e, M) - pi delta)`` plus the
-  apparent-mass moment ``-pi rho b^3 (h_ddot/2 + U theta_dot + 3 b theta_ddot/8)`` (Bisplinghoff,
-  Ashley & Halfman, Aeroelasticity, 1955, section 5-6), the apparent-mass moment that of a
-  section pitching about its quarter chord (its arm ``e`` enters the lift only: the moment's
-  ``e`` terms are of the order of the apparent mass over the section mass, a few per cent);
+  apparent-mass moment ``-pi rho b^3 ((h_ddot - e theta_ddot)/2 + U theta_dot + 3 b theta_ddot/8)``
+  about the quarter chord, whose plunge is ``h_ddot - e theta_ddot`` (Bisplinghoff, Ashley &
+  Halfman, Aeroelasticity, 1955, section 5-6: Theodorsen's about any axis, moved to the quarter
+  chord);
 - blade-frame forces: normal ``F_n = L cos phi - D sin phi`` (up, out of the rotor plane) and
   in-plane ``F_x = L sin phi + D cos phi`` (positive opposing the rotation).
 
@@ -60,7 +60,7 @@ def section_loads(groups, alpha_effective, inflow_angle, velocity, mach, chord, 
     ``groups`` is a sequence of (evaluator, indices) assigning an airfoil to the points;
     ``lift_factor`` scales the lift (a tip-loss weight: 0 outboard of the effective tip);
     ``ac_offset`` (m) is the quarter chord forward of the pitch axis whose plunge acceleration is
-    ``plunge_acceleration``.
+    ``plunge_acceleration`` (positive down).
     """
     dtype = np.result_type(alpha_effective, velocity, mach, density, float)
     cl, cd, cm = (np.zeros(np.shape(alpha_effective), dtype=dtype) for _ in range(3))
@@ -75,8 +75,9 @@ def section_loads(groups, alpha_effective, inflow_angle, velocity, mach, chord, 
                                                       + (0.5 * b - ac_offset) * theta_ddot))
     drag = q * chord * cd
     moment_coefficient = cm if camber is None else cm - np.pi * camber
+    # the quarter chord's plunge (down): ac_offset forward of the axis, it rises as the nose pitches up
     moment = q * chord**2 * moment_coefficient - np.pi * density * b**3 * (
-        0.5 * plunge_acceleration + velocity * theta_dot + 0.375 * b * theta_ddot)
+        0.5 * (plunge_acceleration - ac_offset * theta_ddot) + velocity * theta_dot + 0.375 * b * theta_ddot)
     cos_phi, sin_phi = np.cos(inflow_angle), np.sin(inflow_angle)
     return {"cl": cl, "cd": cd, "cm": moment_coefficient, "lift": lift, "drag": drag, "moment": moment,
             "normal_force": lift * cos_phi - drag * sin_phi,

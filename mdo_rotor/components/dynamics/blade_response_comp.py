@@ -28,7 +28,7 @@ SCALAR_DESC = {"rotor_speed": "rotor speed", "advance_ratio": "advance ratio in 
 
 
 PLANFORM_UNITS = {"chord": ("m", "chord"), "sweep": ("rad", "sweep of the quarter-chord line, aft positive"),
-                  "quarter_chord_offset": ("m", "quarter-chord line aft of the pitch axis"),
+                  "quarter_chord_offset": ("m", "sections' offset aft of the pitch axis (the quarter-chord line)"),
                   "twist": ("rad", "built-in twist (the collective is measured from it)")}
 
 

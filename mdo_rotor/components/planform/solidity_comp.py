@@ -6,12 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from ...specs import RotorSpec
-
-
-def annulus_midpoints(rotor: RotorSpec, num_annuli: int):
-    """Midpoints r/R and widths (m) of ``num_annuli`` equal annuli from the root cutout to the tip."""
-    edges = np.linspace(rotor.root_cutout, rotor.radius, num_annuli + 1)
-    return 0.5 * (edges[:-1] + edges[1:]) / rotor.radius, np.diff(edges)
+from ..dynamics.periodic_response import aero_stations as annulus_midpoints   # r/R and widths (m)
 
 
 class SolidityComp(om.ExplicitComponent):

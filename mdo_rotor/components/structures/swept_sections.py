@@ -1,11 +1,11 @@
-"""A swept blade's sections referred to the straight pitch axis: the chordwise offset of the
+"""A swept blade's sections referred to the straight pitch axis: the offset ``d`` of the
 quarter-chord line (the lifting line of seed 001 Eq. 29) carries each section, box and masses
 alike, aft of the axis the beam bends and twists about.
 
-The beam stays straight along the pitch axis (``beam_fe``); a section whose quarter chord lies
-``d`` aft of the axis has its centre of gravity, tension centre and aerodynamic centre ``d`` aft of
-where the section model puts them, and its polar inertia about the axis grows by the parallel-axis
-terms:
+The beam stays straight along the pitch axis (``beam_fe``); each section is moved aft by ``d``
+from where the section model puts it (its own elastic axis on the pitch axis), so its centre of
+gravity, tension centre and aerodynamic centre lie ``d`` further aft, and its polar inertia about
+the axis grows by the parallel-axis terms:
 
     e_g' = e_g - d,    e_A' = e_A - d,    I_p' = I_p + m (d^2 - 2 e_g d),
 
@@ -14,8 +14,13 @@ with ``e_g``, ``e_A`` forward of the section's elastic axis and ``I_p`` about it
 propeller moment, the centrifugal force on the offset mass, the tension at the offset tension
 centre) and, through the aerodynamic centre, in the airloads (``periodic_response.aero_loads``).
 This is CAMRAD's description of a swept blade: sectional offsets from a straight elastic axis.
-What it leaves out is the curved beam itself, the bending and torsion of the swept outboard part
-about its own inclined axes, a second-order effect while the tip offset is small against the span.
+``d`` is the quarter-chord line's offset exactly when the section's elastic axis is at its
+quarter chord (seed 001 study C's box, symmetric about 25 % chord); otherwise the quarter chord
+lies ``d - ac_offset`` aft of the axis (``periodic_response.aero_loads``). What the description
+leaves out is the curved beam itself, the bending and torsion of the swept outboard part about
+its own inclined axes, a second-order effect while the tip offset is small against the span.
+Only ``LiftingLineSweepComp`` gives ``d`` with the sweep; with another sweep parameterization the
+offsets stay the rotor file's.
 """
 
 from __future__ import annotations
@@ -64,7 +69,7 @@ class SweptSectionComp(om.ExplicitComponent):
     ``r_over_R``, interpolated linearly to the element midpoints ``element_r_over_R`` (and
     extrapolated linearly beyond the end stations). Outputs ``cg_offset``,
     ``tension_center_offset`` and ``polar_inertia_per_length`` (those of ``properties``);
-    analytic, diagonal partials."""
+    analytic partials (element by element, and through the interpolation for the offset)."""
 
     def initialize(self):
         self.options.declare("r_over_R", types=np.ndarray, desc="aerodynamic stations of the offset input")
@@ -78,7 +83,8 @@ class SweptSectionComp(om.ExplicitComponent):
         unknown = set(self.options["properties"]) - set(OFFSET_PROPERTIES)
         if unknown:
             raise ValueError(f"{self.msginfo}: {sorted(unknown)} are not offset properties {OFFSET_PROPERTIES}")
-        self.map = linear_interpolation_matrix(stations, elements) if len(stations) > 1 else np.ones((len(elements), 1))
+        self.map = linear_interpolation_matrix(stations, elements)
+        self.map_rows, self.map_cols = np.nonzero(self.map)
         n = len(elements)
         offset = self.options["offset"]
         self.add_input("quarter_chord_offset", val=np.zeros(len(stations)) if offset is None else offset, units="m",
@@ -96,8 +102,11 @@ class SweptSectionComp(om.ExplicitComponent):
             units, desc = PROPERTY_UNITS[name]
             self.add_output(name, val=np.zeros(n), units=units, desc=f"{desc}, about the pitch axis")
             self.declare_partials(name, f"section_{name}", rows=rows, cols=rows, val=1.0)
-            map_rows, map_cols = np.nonzero(self.map)
-            self.declare_partials(name, "quarter_chord_offset", rows=map_rows, cols=map_cols)
+            if name == "polar_inertia_per_length":
+                self.declare_partials(name, "quarter_chord_offset", rows=self.map_rows, cols=self.map_cols)
+            else:                                                   # e' = e - d: constant
+                self.declare_partials(name, "quarter_chord_offset", rows=self.map_rows, cols=self.map_cols,
+                                      val=-self.map[self.map_rows, self.map_cols])
         if needs_cg:
             self.declare_partials("polar_inertia_per_length", ["mass_per_length", "section_cg_offset"],
                                   rows=rows, cols=rows)
@@ -112,13 +121,12 @@ class SweptSectionComp(om.ExplicitComponent):
             outputs[name] = referred[name]
 
     def compute_partials(self, inputs, partials):
+        if "polar_inertia_per_length" not in self.options["properties"]:
+            return
         d = self.map @ inputs["quarter_chord_offset"]
-        rows, cols = np.nonzero(self.map)
-        for name in self.options["properties"]:
-            if name == "polar_inertia_per_length":
-                m, e = inputs["mass_per_length"], inputs["section_cg_offset"]
-                partials[name, "quarter_chord_offset"] = (m * (2.0 * d - 2.0 * e))[rows] * self.map[rows, cols]
-                partials[name, "mass_per_length"] = d**2 - 2.0 * e * d
-                partials[name, "section_cg_offset"] = -2.0 * m * d
-            else:
-                partials[name, "quarter_chord_offset"] = -self.map[rows, cols]
+        rows, cols = self.map_rows, self.map_cols
+        m, e = inputs["mass_per_length"], inputs["section_cg_offset"]
+        name = "polar_inertia_per_length"
+        partials[name, "quarter_chord_offset"] = (m * (2.0 * d - 2.0 * e))[rows] * self.map[rows, cols]
+        partials[name, "mass_per_length"] = d**2 - 2.0 * e * d
+        partials[name, "section_cg_offset"] = -2.0 * m * d

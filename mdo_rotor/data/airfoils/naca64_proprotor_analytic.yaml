@@ -18,7 +18,7 @@ assumptions:
   stall_angle: "15 deg, the static stall of a NACA 64-series section at a rotor's Reynolds
     numbers (Abbott & von Doenhoff: about 14-16 deg)"
   max_drag: "flat-plate normal drag of a 2-D section"
-  drag_divergence_mach: "0.6463, calibrated with cd0 to the reference's cruise efficiency 0.647
+  drag_divergence_mach: "0.6461, calibrated with cd0 to the reference's cruise efficiency 0.647
     (study C's Table 5): a 9 %-thick 64-series section diverges near 0.78, with which the
     reference's 400-kt efficiency would be 0.88; the report's airfoil tables are not given, and
     only a drag rise this early loses the efficiency it reports. The sweep correction of the
@@ -34,4 +34,4 @@ cm0: 0.0
 stall_angle: {value: 15.0, units: deg}
 max_drag: 2.0
 compressibility: prandtl_glauert
-drag_divergence_mach: 0.6463
+drag_divergence_mach: 0.6461

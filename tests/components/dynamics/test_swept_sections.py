@@ -29,6 +29,7 @@ def test_parallel_axis_and_partials():
     out = about_pitch_axis(props, d)
     m, e = props["mass_per_length"], props["cg_offset"]
     assert out["cg_offset"] == pytest.approx(e - d)
+    assert out["tension_center_offset"] == pytest.approx(props["tension_center_offset"] - d)
     assert out["polar_inertia_per_length"] == pytest.approx(props["polar_inertia_per_length"] - m * e**2
                                                              + m * (e - d) ** 2)
     stations, elements = np.linspace(0.1, 0.95, 5), np.linspace(0.12, 0.97, 6)
@@ -73,7 +74,10 @@ def closed_form_roots(offset, pitch_link):
 
         L = 1/2 rho a c (Omega r)^2 (theta - h beta'/r + (c/2 + d) theta'/r)
             + pi rho b^2 Omega^2 (-h beta'' + r theta' + (b/2 + d) theta'')
-        M = -pi rho b^3 Omega^2 (-h beta''/2 + r theta' + 3 b theta''/8) - d L    (about the axis)
+        M = -pi rho b^3 Omega^2 ((-h beta'' + d theta'')/2 + r theta' + 3 b theta''/8) - d L
+
+    (about the axis: the quarter-chord moment with the quarter chord's own plunge, which sits d
+    aft of the axis, plus the lift's moment about the axis).
 
     Inertia of the offset sections: I_b = int m h^2, the flap-pitch product int m d h and the
     centrifugal coupling int m r d, I_f = int m (k^2 + d^2); the pitch link adds K/Omega^2."""
@@ -94,7 +98,7 @@ def closed_form_roots(offset, pitch_link):
     # Per unit span, over Omega^2: coefficients of (beta, theta) in L and M, by derivative order
     lift = {0: (0.0 * r, k), 1: (-k * h / r, k * (CHORD / 2 + d) / r + nc * r), 2: (-nc * h, nc * (b / 2 + d))}
     quarter = {0: (0.0 * r, 0.0 * r), 1: (0.0 * r, -np.pi * RHO * b**3 * r),
-               2: (np.pi * RHO * b**3 * h / 2, -np.pi * RHO * b**3 * 3 * b / 8 + 0.0 * r)}
+               2: (np.pi * RHO * b**3 * h / 2, -np.pi * RHO * b**3 * (3 * b / 8 + d / 2) + 0.0 * r)}
     Q = {order: np.array([[integral(h * lift[order][j]) for j in range(2)],
                           [integral(quarter[order][j] - d * lift[order][j]) for j in range(2)]]) for order in range(3)}
     inertia, damping, spring = mass - Q[2], -Q[1], stiffness - Q[0]
