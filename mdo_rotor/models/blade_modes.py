@@ -68,4 +68,6 @@ class BladeModesGroup(om.Group):
 
     @property
     def mode_types(self) -> tuple:
+        """Flap, lag or torsion of each output mode: its dominant motion at the last run (the
+        reference blade's types with ``track_modes``, those of ``mode_counts`` with counts)."""
         return tuple(self._get_subsystem("modes").mode_types)
