@@ -176,6 +176,17 @@ def set_flight_conditions(problem: om.Problem) -> None:
     problem.set_val("points.cruise.shaft_angle", -90.0, units="deg")
 
 
+def analysed_reference(quick: bool, name: str, rotor=None, section=None) -> om.Problem:
+    """The model (:func:`build_problem`, ``rotor`` and ``section`` as there) set up and run at the
+    reference design in both flight conditions."""
+    problem = build_problem(quick, name=name, rotor=rotor, section=section)
+    problem.setup()
+    set_flight_conditions(problem)
+    set_design(problem, reference_design(section))
+    problem.run_model()
+    return problem
+
+
 def set_design(problem: om.Problem, design: dict) -> None:
     for name, value in design.items():
         problem.set_val(f"design.{name}", value, units=DESIGN_UNITS[name])

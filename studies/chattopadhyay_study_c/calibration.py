@@ -27,7 +27,6 @@ import numpy as np
 from scipy.optimize import brentq, fsolve
 
 from mdo_rotor.api import load
-from mdo_rotor.specs.rotor import AirfoilStation
 
 from . import analysis
 from .paper import TABLE_5
@@ -53,30 +52,20 @@ def trial_blade(half_width, leading_edge_mass, cd0, drag_divergence_mach, stall_
                               dataclasses.replace(skin, mass_per_length=skin_mass * LB_PER_FT)))
     airfoil = dataclasses.replace(rotor.airfoils[0].airfoil, cd0=cd0, drag_divergence_mach=drag_divergence_mach,
                                   stall_angle=np.radians(stall_angle_deg))
-    return dataclasses.replace(rotor, airfoils=(AirfoilStation(0.0, airfoil),)), section
+    return dataclasses.replace(rotor, airfoils=(dataclasses.replace(rotor.airfoils[0], airfoil=airfoil),)), section
 
 
 def reference_figures(rotor=None, section=None, quick=False) -> dict:
     """Table 5's reference figures of a blade (the built-in one by default): W (lb), f_1 (per rev),
     FOM, eta, the hover C_T/sigma, the cruise real parts (1/s) and the hover frequencies, with
     the modes' dominant motions."""
-    problem = analysis.build_problem(quick, name="chattopadhyay_c_calibration", rotor=rotor, section=section)
-    problem.setup()
-    analysis.set_flight_conditions(problem)
-    analysis.set_design(problem, analysis.reference_design(section))
-    problem.run_model()
-    def value(name):
-        return problem.get_val(name).tolist()
-
-    return {"weight_lb": value("responses.weight")[0],
-            "first_frequency_per_rev": value("responses.hover_frequencies")[0],
-            "figure_of_merit": value("responses.figure_of_merit")[0],
-            "propulsive_efficiency": value("responses.propulsive_efficiency")[0],
-            "hover_CT_sigma": value("responses.hover_CT_sigma")[0],
-            "cruise_real_parts": value("responses.cruise_real_parts"),
-            "hover_frequencies_per_rev": value("responses.hover_frequencies"),
-            "hover_mode_types": list(problem.model.points.hover.modes.mode_types),
-            "cruise_mode_types": list(problem.model.points.cruise.mode_types)}
+    values = analysis.report_values(analysis.analysed_reference(quick, "chattopadhyay_c_calibration", rotor, section))
+    figures = {name: values[name] for name in ("weight_lb", "first_frequency_per_rev", "figure_of_merit",
+                                               "propulsive_efficiency", "hover_CT_sigma", "cruise_real_parts")}
+    return {**figures,
+            "hover_frequencies_per_rev": [mode["frequency_per_rev"] for mode in values["hover_modes"]],
+            "hover_mode_types": [mode["type"] for mode in values["hover_modes"]],
+            "cruise_mode_types": [mode["type"] for mode in values["cruise_modes"]]}
 
 
 def calibrate(quick=False, start=(0.10, 5.0, 0.014, 0.65)) -> dict:

@@ -78,11 +78,7 @@ def add_design_variables(model, bounds: dict) -> None:
 def reference_analysis(quick: bool = False) -> dict:
     """The reference blade analysed: ``objectives`` ({objective name: value}) and ``values``
     (:func:`analysis.report_values`)."""
-    problem = analysis.build_problem(quick, name="chattopadhyay_c_reference")
-    problem.setup()
-    analysis.set_flight_conditions(problem)
-    analysis.set_design(problem, analysis.reference_design())
-    problem.run_model()
+    problem = analysis.analysed_reference(quick, "chattopadhyay_c_reference")
     return json_ready({"objectives": {o.name: float(problem.get_val(o.name)[0]) for o in OBJECTIVES},
                        "values": analysis.report_values(problem)})
 
