@@ -5,6 +5,7 @@ and against the modes command's own path."""
 import numpy as np
 import openmdao.api as om
 import pytest
+from openmdao.utils.assert_utils import assert_check_totals
 
 from mdo_rotor.components.dynamics.modes import rotor_modes
 from mdo_rotor.components.planform.parameterization_comps import LiftingLineSweepComp
@@ -79,3 +80,30 @@ def test_group_modes_match_the_trimmed_rotor_and_the_modes_command():
     expected = by_type["flap"][:2] + by_type["lag"][:1] + by_type["torsion"][:1]
     assert group == pytest.approx(expected, rel=1e-3)
     assert problem.get_val("group.blade_mass", units="lbm")[0] > 100.0
+
+
+def test_group_totals_through_the_planform_the_box_and_the_swept_sections():
+    """check_totals of the four lowest frequencies and the blade mass of the proprotor's two-cell
+    blade (seed 001 study C's section model) with respect to the chord and sweep coefficients, the
+    root walls and the nonstructural masses: through the chord-scaled box, the quarter-chord line's
+    offsets about the pitch axis and the eigen-derivatives."""
+    from mdo_rotor.api import PolynomialDistributionComp, TwoCellBladeComp
+
+    rotor, section = load("chattopadhyay_proprotor"), load("chattopadhyay_proprotor_box")
+    structure = TwoCellBladeComp.from_section(section, float(rotor.chord(rotor.root_cutout / rotor.radius)))
+    planform = {"chord": PolynomialDistributionComp(degree=3, about=0.75, scale=rotor.radius),
+                "sweep": LiftingLineSweepComp(degree=2)}
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("blade", BladeModesGroup(rotor=rotor, num_radial=6, num_elements=6, num_modes=4,
+                                                         collective=float(np.radians(14.0)), planform=planform,
+                                                         structure=structure), promotes=["*"])
+    for name in ("chord_coefficients", "sweep_coefficients", "member_thickness_root", "nonstructural_mass"):
+        problem.model.add_design_var(name)
+    problem.model.add_objective("blade_mass")
+    problem.model.add_constraint("frequencies_per_rev", upper=1e3)
+    problem.setup()
+    problem.set_val("rotor_speed", 570 * np.pi / 30)
+    problem.set_val("sweep_coefficients", [0.1, 0.15])          # swept, so the offset terms act
+    problem.run_model()
+    data = problem.check_totals(method="fd", form="central", step=1e-6, step_calc="rel_avg", out_stream=None)
+    assert_check_totals(data, atol=1e-6, rtol=1e-4)
